@@ -1,0 +1,346 @@
+"""The rigid-body model of a serial arm: M(q), h(q, q̇), friction and regressors.
+
+The dynamics are Eq. (1)–(2) of the paper,
+
+.. math:: M(θ) \\ddot θ + h(θ, \\dot θ) + τ_d = τ, \\qquad
+          h = C(θ, \\dot θ)\\dot θ + g(θ) + f(\\dot θ),
+
+computed by Pinocchio (CRBA for M, RNEA for C q̇ + g, ABA for the forward dynamics), with
+the joint friction f(q̇) = F_v q̇ + F_c sign(q̇) read from the URDF ``<dynamics damping=…
+friction=…>`` (exact sign model, sign(0) = 0; the simulation applies its own stick-slip
+treatment on top, see :mod:`rbctrl.simulation`).
+
+Every array crossing this boundary is checked for shape and finiteness before it reaches
+Pinocchio's C++ code, which aborts on some bad input instead of raising.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from .chain import frame_index, reduce_to_chain
+from .checks import as_vector
+from .errors import InvalidInputError, ModelError
+from .inertials import LinkParameters, link_parameters
+from .robots import locate_robot
+
+__all__ = ["Robot"]
+
+
+class Robot:
+    """A fixed-base serial arm with its Pinocchio model and URDF friction.
+
+    Build one with :meth:`from_urdf`, :meth:`from_example` or :meth:`from_name`.
+
+    Attributes:
+        name: Robot name.
+        model: Pinocchio model (reduced to the serial chain that is controlled).
+        urdf_path: Source URDF.
+        package_dirs: Folders containing the robot's package(s), for meshes.
+        tip: Name of the end-effector frame.
+        viscous: Viscous friction coefficients F_v, shape (nv,) [N·m·s/rad].
+        coulomb: Coulomb friction torques F_c, shape (nv,) [N·m].
+    """
+
+    def __init__(
+        self,
+        model: pin.Model,
+        *,
+        name: str,
+        urdf_path: Path,
+        package_dirs: Sequence[Path] = (),
+        tip: str,
+        links: Sequence[LinkParameters],
+        viscous: np.ndarray | None = None,
+        coulomb: np.ndarray | None = None,
+        visual_loader=None,
+    ) -> None:
+        self.model = model
+        self.data = model.createData()
+        self.name = name
+        self.urdf_path = Path(urdf_path)
+        self.package_dirs = tuple(Path(p) for p in package_dirs)
+        self.tip = tip
+        self.tip_id = frame_index(model, tip)
+        self.links = tuple(links)
+        nv = model.nv
+        self.viscous = np.array(model.damping if viscous is None else viscous, dtype=float)
+        self.coulomb = np.array(model.friction if coulomb is None else coulomb, dtype=float)
+        self.viscous.setflags(write=False)
+        self.coulomb.setflags(write=False)
+        if self.viscous.shape != (nv,) or self.coulomb.shape != (nv,):
+            raise ModelError("friction vectors must have shape (nv,)", value=nv)
+        self._visual_loader = visual_loader
+        self._visual_model = None
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def from_urdf(
+        cls,
+        path: str | os.PathLike[str],
+        *,
+        package_dirs: Sequence[str | os.PathLike[str]] | None = None,
+        locked_joints: Sequence[str] | None = None,
+        tip: str | None = None,
+        name: str | None = None,
+    ) -> Robot:
+        """Load and validate a URDF, reduced to the serial chain from the base to ``tip``.
+
+        Args:
+            path: URDF file (untrusted input: validated before Pinocchio reads it).
+            package_dirs: Folders that contain the packages named by ``package://`` URIs.
+                Defaults to the URDF's folder; ``ROS_PACKAGE_PATH`` is never consulted.
+            locked_joints: Joints to lock at their neutral value. Default: gripper and
+                finger joints (names containing ``finger``, ``gripper`` or ``hand``).
+            tip: End-effector frame. Required when the tree branches; defaults to the
+                deepest frame of a serial chain.
+            name: Robot name (default: the URDF's ``<robot name>``).
+
+        Raises:
+            UrdfError: The file fails validation (see :mod:`rbctrl.urdf_checks`).
+            ModelError: Branching tree without ``tip``, unknown joints, singular M.
+        """
+        from .urdf_checks import validate_urdf
+
+        path = Path(path).expanduser().absolute()
+        dirs = [Path(p).expanduser().absolute() for p in (package_dirs or [path.parent])]
+        report = validate_urdf(path, package_dirs=dirs)
+        full = pin.buildModelFromUrdf(str(path))
+        model, tip_name = reduce_to_chain(full, locked_joints=locked_joints, tip=tip)
+        links = link_parameters(model, path)
+
+        def load_visuals(reduced=model, full=full):
+            geom = pin.buildGeomFromUrdf(
+                full, str(path), pin.GeometryType.VISUAL, package_dirs=[str(d) for d in dirs]
+            )
+            return _reduce_geometry(full, geom, reduced)
+
+        robot = cls(
+            model,
+            name=name or report.name,
+            urdf_path=path,
+            package_dirs=dirs,
+            tip=tip_name,
+            links=links,
+            visual_loader=load_visuals,
+        )
+        robot._check_mass_matrix()
+        return robot
+
+    @classmethod
+    def from_example(cls, name: str, **kwargs) -> Robot:
+        """Load an arm shipped by example-robot-data (``"ur5"``, ``"panda"``, ``"kinova"``, …)."""
+        from .robots import EXAMPLE_ROBOTS
+
+        if name not in EXAMPLE_ROBOTS:
+            raise ModelError(
+                f"unknown example robot {name!r}; known: {', '.join(sorted(EXAMPLE_ROBOTS))}",
+                value=name,
+            )
+        return cls.from_name(name, **kwargs)
+
+    @classmethod
+    def from_name(cls, name_or_path: str | os.PathLike[str], **kwargs) -> Robot:
+        """Load the bundled ``"rr_planar"``, an example-robot-data arm, or a URDF path."""
+        src = locate_robot(name_or_path)
+        kwargs.setdefault("package_dirs", src.package_dirs)
+        kwargs.setdefault("name", src.name)
+        return cls.from_urdf(src.urdf, **kwargs)
+
+    def _check_mass_matrix(self, samples: int = 8) -> None:
+        """M(q) must be positive definite: every moving body needs mass."""
+        rng = np.random.default_rng(0)
+        for k in range(samples):
+            q = self.neutral() if k == 0 else self.random_configuration(rng)
+            M = self.mass_matrix(q)
+            eig = np.linalg.eigvalsh(M)
+            if not np.all(np.isfinite(eig)) or eig[0] <= 1e-12 * max(1.0, eig[-1]):
+                raise ModelError(
+                    f"mass matrix is not positive definite (min eigenvalue {eig[0]:.3g}): "
+                    "some moving body has no mass or inertia",
+                    value=float(eig[0]),
+                )
+
+    # ------------------------------------------------------------------ description
+    @property
+    def nq(self) -> int:
+        """Dimension of the configuration vector (≠ nv with continuous joints)."""
+        return self.model.nq
+
+    @property
+    def nv(self) -> int:
+        """Number of degrees of freedom."""
+        return self.model.nv
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Names of the moving joints, base to tip."""
+        return tuple(self.model.names[1:])
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Lower position limits, shape (nq,) [rad] or [m]."""
+        return np.array(self.model.lowerPositionLimit)
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Upper position limits, shape (nq,) [rad] or [m]."""
+        return np.array(self.model.upperPositionLimit)
+
+    @property
+    def effort_limit(self) -> np.ndarray:
+        """Joint effort limits, shape (nv,) [N·m]."""
+        return np.array(self.model.effortLimit)
+
+    @property
+    def velocity_limit(self) -> np.ndarray:
+        """Joint velocity limits, shape (nv,) [rad/s]."""
+        return np.array(self.model.velocityLimit)
+
+    @property
+    def link_masses(self) -> dict[str, float]:
+        """Mass of each massive moving link [kg]."""
+        return {lp.link: lp.mass for lp in self.links}
+
+    @property
+    def visual_model(self) -> pin.GeometryModel | None:
+        """Visual geometry (loaded on first use; meshes confined to the package)."""
+        if self._visual_model is None and self._visual_loader is not None:
+            self._visual_model = self._visual_loader()
+        return self._visual_model
+
+    def neutral(self) -> np.ndarray:
+        """Neutral configuration, shape (nq,)."""
+        return pin.neutral(self.model)
+
+    def random_configuration(self, rng: np.random.Generator) -> np.ndarray:
+        """A configuration drawn uniformly within the joint limits (finite ones)."""
+        lo = np.where(np.isfinite(self.lower), self.lower, -np.pi)
+        hi = np.where(np.isfinite(self.upper), self.upper, np.pi)
+        lo, hi = np.maximum(lo, -np.pi), np.minimum(hi, np.pi)
+        v = rng.uniform(-np.pi, np.pi, self.nv)
+        q = pin.integrate(self.model, self.neutral(), v)
+        return np.clip(q, lo, hi) if self.nq == self.nv else q
+
+    # ------------------------------------------------------------------ checks
+    def _q(self, q) -> np.ndarray:
+        return as_vector(q, self.nq, "q")
+
+    def _v(self, v, name: str = "v") -> np.ndarray:
+        return as_vector(v, self.nv, name)
+
+    # ------------------------------------------------------------------ dynamics
+    def mass_matrix(self, q) -> np.ndarray:
+        """Joint-space inertia matrix M(q) (CRBA), symmetric, shape (nv, nv) [kg·m²]."""
+        M = pin.crba(self.model, self.data, self._q(q))
+        return np.triu(M) + np.triu(M, 1).T
+
+    def friction(self, v) -> np.ndarray:
+        """Joint friction f(q̇) = F_v q̇ + F_c sign(q̇), shape (nv,) [N·m]."""
+        v = self._v(v)
+        return self.viscous * v + self.coulomb * np.sign(v)
+
+    def gravity(self, q) -> np.ndarray:
+        """Gravity torques g(q), shape (nv,) [N·m]."""
+        return pin.computeGeneralizedGravity(self.model, self.data, self._q(q)).copy()
+
+    def coriolis_matrix(self, q, v) -> np.ndarray:
+        """Coriolis matrix C(q, q̇) with Ṁ − 2C skew-symmetric, shape (nv, nv)."""
+        return pin.computeCoriolisMatrix(self.model, self.data, self._q(q), self._v(v)).copy()
+
+    def nonlinear_effects(self, q, v) -> np.ndarray:
+        """h(q, q̇) = C(q, q̇) q̇ + g(q) + f(q̇) of Eq. (2), shape (nv,) [N·m]."""
+        q, v = self._q(q), self._v(v)
+        return pin.nonLinearEffects(self.model, self.data, q, v) + self.friction(v)
+
+    def inverse_dynamics(self, q, v, a) -> np.ndarray:
+        """τ = M(q) q̈ + h(q, q̇) (RNEA plus friction), shape (nv,) [N·m]."""
+        q, v, a = self._q(q), self._v(v), self._v(a, "a")
+        return pin.rnea(self.model, self.data, q, v, a) + self.friction(v)
+
+    def forward_dynamics(self, q, v, tau) -> np.ndarray:
+        """q̈ = M⁻¹(τ − h) (ABA with friction moved to the torque side) [rad/s²]."""
+        q, v, tau = self._q(q), self._v(v), self._v(tau, "tau")
+        return pin.aba(self.model, self.data, q, v, tau - self.friction(v)).copy()
+
+    def regressor(self, q, v, a) -> np.ndarray:
+        """Joint-torque regressor Y(q, q̇, q̈), τ_rigid = Y π, shape (nv, 10·nbodies).
+
+        Includes gravity: a mass-matrix column is Y(q, 0, e_j)π − Y(q, 0, 0)π.
+        """
+        q, v, a = self._q(q), self._v(v), self._v(a, "a")
+        return pin.computeJointTorqueRegressor(self.model, self.data, q, v, a).copy()
+
+    def dynamic_parameters(self) -> np.ndarray:
+        """Body parameter vector π of the regressor, shape (10·nbodies,)."""
+        return np.concatenate(
+            [
+                np.asarray(self.model.inertias[j].toDynamicParameters())
+                for j in range(1, 1 + self.nv)
+            ]
+        )
+
+    # ------------------------------------------------------------------ kinematics
+    def frame_position(self, q, frame: str | None = None) -> np.ndarray:
+        """World position of a frame (default: the tip), shape (3,) [m]."""
+        fid = self.tip_id if frame is None else self._frame_id(frame)
+        pin.framesForwardKinematics(self.model, self.data, self._q(q))
+        return self.data.oMf[fid].translation.copy()
+
+    def frame_jacobian(self, q, frame: str | None = None) -> np.ndarray:
+        """Linear Jacobian of a frame's world position, shape (3, nv) [m/rad]."""
+        fid = self.tip_id if frame is None else self._frame_id(frame)
+        J = pin.computeFrameJacobian(
+            self.model, self.data, self._q(q), fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        return J[:3].copy()
+
+    def _frame_id(self, frame: str) -> int:
+        if not self.model.existFrame(frame):
+            raise InvalidInputError(f"unknown frame {frame!r}", value=frame)
+        return frame_index(self.model, frame)
+
+    def difference(self, q0, q1) -> np.ndarray:
+        """Tangent vector from q0 to q1 (handles continuous joints), shape (nv,)."""
+        return pin.difference(self.model, self._q(q0), self._q(q1))
+
+    def integrate(self, q, v) -> np.ndarray:
+        """Configuration reached from q along the tangent vector v, shape (nq,)."""
+        return pin.integrate(self.model, self._q(q), self._v(v))
+
+    # ------------------------------------------------------------------ perturbations
+    def perturbed(
+        self,
+        *,
+        mass_scale: Mapping[str, float] | None = None,
+        damping: Mapping[str, float] | None = None,
+        friction: Mapping[str, float] | None = None,
+    ) -> Robot:
+        """A copy with scaled link masses (fixed COM) and changed joint friction.
+
+        Args:
+            mass_scale: Link name → factor s; the link's whole inertia (mass, first moment,
+                rotational inertia) is multiplied by s.
+            damping: Joint name → new viscous coefficient [N·m·s/rad].
+            friction: Joint name → new Coulomb torque [N·m].
+        """
+        from .perturb import perturbed_copy
+
+        return perturbed_copy(self, mass_scale or {}, damping or {}, friction or {})
+
+    def __repr__(self) -> str:
+        return f"Robot({self.name!r}, nv={self.nv}, joints={list(self.joint_names)})"
+
+
+def _reduce_geometry(full: pin.Model, geom: pin.GeometryModel, reduced: pin.Model):
+    """Re-attach visual geometry of the full model to the reduced model's frames."""
+    if full.nq == reduced.nq and full.njoints == reduced.njoints:
+        return geom
+    locked = [j for j in range(1, full.njoints) if not reduced.existJointName(full.names[j])]
+    _, rgeom = pin.buildReducedModel(full, geom, locked, pin.neutral(full))
+    return rgeom
