@@ -10,8 +10,27 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import linprog
 
-__all__ = ["Vertex", "error_model"]
+from .errors import PolytopeError
+
+__all__ = [
+    "AffineBox",
+    "DEFAULT_MAX_VERTICES",
+    "POLYTOPE_METHODS",
+    "Polytope",
+    "Vertex",
+    "build_polytope",
+    "coverage",
+    "error_model",
+    "in_hull",
+]
+
+#: Vertex cap of the default polytope (the synthesis cost grows linearly with it).
+DEFAULT_MAX_VERTICES = 64
+#: Vertex count of the PCA fallback of ``"auto"`` (keeps 6–7-joint syntheses in seconds).
+AUTO_PCA_VERTICES = 16
+POLYTOPE_METHODS = ("auto", "box", "pca", "paper")
 
 
 def error_model(eta: np.ndarray, phi: np.ndarray) -> Vertex:
@@ -61,3 +80,274 @@ class Vertex:
     def phi(self) -> np.ndarray:
         """Lower block φ of B1, shape (n, n)."""
         return self.B1[self.n :]
+
+
+@dataclass(frozen=True)
+class AffineBox:
+    """A box in an affine frame of the coordinates c = ((p[idx] − mean) / scale) · basis.
+
+    Attributes:
+        idx: Independent coordinates of p = [vec η; vec φ] (all of η, φ's upper triangle).
+        mean: Origin of the frame, shape (d,).
+        scale: Per-coordinate scale, shape (d,).
+        basis: Orthonormal directions, shape (d, k).
+        lo: Lower box edges in the frame, shape (k,).
+        hi: Upper box edges in the frame, shape (k,).
+    """
+
+    idx: np.ndarray
+    mean: np.ndarray
+    scale: np.ndarray
+    basis: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    def contains(self, points: np.ndarray, *, rtol: float = 1e-9) -> np.ndarray:
+        """Exact membership: on the affine subspace (to rtol) and inside the box."""
+        z = (points[:, self.idx] - self.mean) / self.scale
+        c = z @ self.basis
+        resid = np.linalg.norm(z - c @ self.basis.T, axis=1)
+        span = np.maximum(self.hi - self.lo, 1e-300)
+        tol = rtol * max(1.0, float(np.linalg.norm(self.hi - self.lo)))
+        inside = np.all((c >= self.lo - rtol * span) & (c <= self.hi + rtol * span), axis=1)
+        return inside & (resid <= tol)
+
+    def corners(self) -> np.ndarray:
+        """The 2^k corners, mapped back to the independent coordinates."""
+        k = len(self.lo)
+        bits = np.array(np.meshgrid(*[[0, 1]] * k, indexing="ij")).reshape(k, -1).T
+        return self.mean + (np.where(bits == 1, self.hi, self.lo) @ self.basis.T) * self.scale
+
+
+@dataclass(frozen=True)
+class Polytope:
+    """A polytope of error models: its vertices and how it was built.
+
+    Attributes:
+        method: ``"paper"``, ``"box"`` or ``"pca"``.
+        vertices: The vertices (A_i, B_i, B1_i).
+        description: Human-readable summary (coordinates used, margin).
+    """
+
+    method: str
+    vertices: tuple[Vertex, ...]
+    description: str = ""
+    frame: AffineBox | None = None
+
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+        return self.vertices[0].n
+
+    def points(self) -> np.ndarray:
+        """Vertices as points p = [vec η; vec φ], shape (κ, 2n²)."""
+        return np.array([_point(v.eta, v.phi) for v in self.vertices])
+
+    def to_dict(self) -> dict:
+        """JSON-ready vertices (A, B, B1 as nested lists)."""
+        return {
+            "method": self.method,
+            "description": self.description,
+            "vertices": [
+                {"A": v.A.tolist(), "B": v.B.tolist(), "B1": v.B1.tolist()} for v in self.vertices
+            ],
+        }
+
+
+def _point(eta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    return np.concatenate([np.ravel(eta), np.ravel(phi)])
+
+
+def _points(samples) -> np.ndarray:
+    n = samples.eta.shape[-1]
+    return np.concatenate([samples.eta.reshape(-1, n * n), samples.phi.reshape(-1, n * n)], 1)
+
+
+def _vertices_from_points(points: np.ndarray, n: int) -> tuple[Vertex, ...]:
+    nn = n * n
+    return tuple(
+        error_model(p[:nn].reshape(n, n), _symmetrize(p[nn:].reshape(n, n))) for p in points
+    )
+
+
+def _symmetrize(phi: np.ndarray) -> np.ndarray:
+    return 0.5 * (phi + phi.T)
+
+
+def paper_polytope(samples) -> Polytope:
+    """The two vertices of Eqs. (37)–(38): element-wise max and element-wise min.
+
+    A faithful reproduction of the paper. It does *not* contain the sampled models: the
+    element-wise extremes are not attained jointly (φ11 is largest where φ22 is largest
+    but φ12 smallest), so almost no sample is a convex combination of the two.
+    """
+    b = samples.bounds()
+    vmax = error_model(b["eta"]["max"], b["phi"]["max"])
+    vmin = error_model(b["eta"]["min"], b["phi"]["min"])
+    return Polytope("paper", (vmax, vmin), "element-wise max and min (Eqs. 37-38)")
+
+
+def _coordinates(points: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Independent coordinates: all of η, the upper triangle of the symmetric φ."""
+    nn = n * n
+    iu = np.triu_indices(n)
+    phi_idx = nn + iu[0] * n + iu[1]
+    idx = np.concatenate([np.arange(nn), phi_idx])
+    return points[:, idx], idx
+
+
+def _expand(coords: np.ndarray, idx: np.ndarray, n: int) -> np.ndarray:
+    """Inverse of :func:`_coordinates` (fills the lower triangle of φ)."""
+    out = np.zeros((coords.shape[0], 2 * n * n))
+    out[:, idx] = coords
+    phi = out[:, n * n :].reshape(-1, n, n)
+    iu = np.triu_indices(n, 1)
+    phi[:, iu[1], iu[0]] = phi[:, iu[0], iu[1]]
+    out[:, n * n :] = phi.reshape(-1, n * n)
+    return out
+
+
+def _varying(coords: np.ndarray, rtol: float = 1e-9) -> np.ndarray:
+    span = coords.max(axis=0) - coords.min(axis=0)
+    return span > rtol * max(1.0, np.abs(coords).max())
+
+
+def box_polytope(samples, *, max_vertices: int = DEFAULT_MAX_VERTICES, margin: float = 0.01):
+    """Interval box over the entries of (η, φ) that vary: it contains every sample.
+
+    Coordinates are all entries of η and the upper triangle of φ (φ = M⁻¹ is symmetric).
+    Entries that do not vary (spread below 1e-9 of the scale, e.g. η12 of the RR arm) are
+    held at their mean; each varying entry spans [min − m·Δ, max + m·Δ] with Δ its sampled
+    spread and m = ``margin``, so fresh samples slightly beyond the drawn extremes are covered.
+    With k varying entries the box has 2^k vertices (the interval-matrix polytope, e.g.
+    Barmish (1994), *New Tools for Robustness of Linear Systems*, Ch. 5).
+
+    Raises:
+        PolytopeError: 2^k exceeds ``max_vertices`` (use ``"pca"``).
+    """
+    n = samples.eta.shape[-1]
+    coords, idx = _coordinates(_points(samples), n)
+    vary = _varying(coords)
+    k = int(vary.sum())
+    if 2**k > max_vertices:
+        raise PolytopeError(
+            f"a box over the {k} varying entries of (η, φ) has 2^{k} vertices, more than "
+            f"max_vertices={max_vertices}; use method='pca' or raise the cap",
+            value=k,
+        )
+    mean = coords.mean(axis=0)
+    lo, hi = coords.min(axis=0)[vary] - mean[vary], coords.max(axis=0)[vary] - mean[vary]
+    pad = margin * (hi - lo)
+    frame = AffineBox(idx, mean, np.ones_like(mean), np.eye(len(mean))[:, vary], lo - pad, hi + pad)
+    desc = f"box over {k} varying entries of (eta, phi), margin {margin:g}"
+    verts = _expand(frame.corners(), idx, n)
+    return Polytope("box", _vertices_from_points(verts, n), desc, frame)
+
+
+def pca_polytope(samples, *, max_vertices: int = DEFAULT_MAX_VERTICES, margin: float = 0.01):
+    """Box in the leading principal directions of the (standardised) sampled models.
+
+    For arms with many joints a box over every entry explodes (2^77 vertices for 7 joints).
+    The samples are standardised per coordinate, their k = ⌊log₂ max_vertices⌋ leading
+    principal directions kept (Jolliffe (2002), *Principal Component Analysis*), and a box
+    with the given margin drawn there. Models off that k-dimensional subspace are not
+    contained: the coverage reports it, and the synthesis is certified on fresh plants.
+    """
+    n = samples.eta.shape[-1]
+    coords, idx = _coordinates(_points(samples), n)
+    mean, scale = coords.mean(0), coords.std(0)
+    scale = np.where(scale > 1e-12 * max(1.0, np.abs(coords).max()), scale, 1.0)
+    z = (coords - mean) / scale
+    k = max(1, min(int(np.floor(np.log2(max_vertices))), z.shape[1]))
+    _, sv, vt = np.linalg.svd(z[:: max(1, len(z) // 20000)], full_matrices=False)
+    basis = vt[:k].T
+    c = z @ basis
+    lo, hi = c.min(0), c.max(0)
+    pad = margin * (hi - lo)
+    frame = AffineBox(idx, mean, scale, basis, lo - pad, hi + pad)
+    verts = _expand(frame.corners(), idx, n)
+    kept = float((sv[:k] ** 2).sum() / (sv**2).sum())
+    desc = (
+        f"box in {k} principal directions ({100 * kept:.1f} % of the variance), margin {margin:g}"
+    )
+    return Polytope("pca", _vertices_from_points(verts, n), desc, frame)
+
+
+def build_polytope(
+    samples,
+    method: str = "auto",
+    *,
+    max_vertices: int = DEFAULT_MAX_VERTICES,
+    margin: float = 0.01,
+) -> Polytope:
+    """Vertices of the error-model polytope from Monte Carlo samples.
+
+    Args:
+        samples: :class:`rbctrl.sampling.ErrorModelSamples`.
+        method: ``"paper"`` (Eqs. 37–38), ``"box"`` (contains every sample), ``"pca"``
+            (reduced), or ``"auto"``: the box when it fits ``max_vertices``, else a PCA box
+            with at most :data:`AUTO_PCA_VERTICES` vertices.
+        max_vertices: Vertex cap.
+        margin: Relative padding of the box edges.
+    """
+    if method not in POLYTOPE_METHODS:
+        raise PolytopeError(
+            f"unknown polytope method {method!r}; choose from {', '.join(POLYTOPE_METHODS)}",
+            value=method,
+        )
+    if int(max_vertices) < 2:
+        raise PolytopeError(f"max_vertices must be ≥ 2, got {max_vertices}", value=max_vertices)
+    if method == "paper":
+        return paper_polytope(samples)
+    if method == "box":
+        return box_polytope(samples, max_vertices=max_vertices, margin=margin)
+    if method == "pca":
+        return pca_polytope(samples, max_vertices=max_vertices, margin=margin)
+    try:
+        return box_polytope(samples, max_vertices=max_vertices, margin=margin)
+    except PolytopeError:
+        cap = min(max_vertices, AUTO_PCA_VERTICES)
+        return pca_polytope(samples, max_vertices=cap, margin=margin)
+
+
+def in_hull(points: np.ndarray, vertices: np.ndarray, *, tol: float = 1e-9) -> np.ndarray:
+    """LP membership test: is each point a convex combination of the vertices?
+
+    Solves, per point p, the feasibility LP  β ≥ 0, Σβ = 1, Vᵀβ = p (HiGHS), with the
+    coordinates scaled by the vertices' spread so the tolerance is relative.
+    """
+    vertices = np.asarray(vertices, dtype=float)
+    scale = np.ptp(vertices, axis=0)
+    scale = np.where(scale > 0, scale, np.maximum(np.abs(vertices).max(0), 1.0))
+    V = vertices / scale
+    ok = np.empty(len(points), dtype=bool)
+    for i, p in enumerate(np.asarray(points, dtype=float) / scale):
+        # Feasibility with slack s ≥ |V^T β − p| minimised: min Σs.
+        d = len(p)
+        A = np.block([[V.T, -np.eye(d)], [-V.T, -np.eye(d)]])
+        b = np.concatenate([p, -p])
+        res = linprog(
+            np.concatenate([np.zeros(len(V)), np.ones(d)]),
+            A_ub=A,
+            b_ub=b,
+            A_eq=np.concatenate([np.ones(len(V)), np.zeros(d)])[None],
+            b_eq=[1.0],
+            bounds=[(0, None)] * (len(V) + d),
+            method="highs",
+        )
+        ok[i] = res.status == 0 and res.fun <= tol * d
+    return ok
+
+
+def coverage(polytope: Polytope, samples, *, max_lp_points: int = 300) -> float:
+    """Fraction of (fresh) samples whose (η, φ) lies inside the polytope.
+
+    Boxes (also PCA boxes) are tested exactly in their frame — equivalent to the LP, which
+    the tests cross-check; other polytopes by the LP :func:`in_hull`, on an evenly spaced
+    subset of at most ``max_lp_points`` samples.
+    """
+    pts = _points(samples)
+    if polytope.frame is not None:
+        return float(polytope.frame.contains(pts).mean())
+    step = max(1, len(pts) // max_lp_points)
+    return float(in_hull(pts[::step], polytope.points()).mean())

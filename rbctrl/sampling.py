@@ -1,0 +1,253 @@
+"""Latin-Hypercube Monte Carlo of the error-dynamics model (Section 4 of the paper).
+
+For every pair (parameter sample k, state s) the "true" plant M, h (sampled parameters)
+is compared with the identified model M̂, ĥ (means) through Eqs. (12)–(13):
+
+.. math:: η = M^{-1}\\hat M, \\qquad λ = M^{-1}(h - \\hat h), \\qquad φ = M^{-1}.
+
+The dynamic parameters enter linearly, so the joint-torque regressor is evaluated once per
+state and each link's share of M and h is kept; every parameter sample then costs one small
+matrix product plus a batched inverse (closed form for n = 2). :func:`sample_error_models_naive`
+is the reference loop (one perturbed copy per sample, CRBA/RNEA per state).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import norm, qmc
+
+from .errors import UncertaintyError
+from .uncertainty import UncertaintySpec
+
+__all__ = [
+    "ErrorModelSamples",
+    "MAX_SAMPLE_BYTES",
+    "draw_parameters",
+    "draw_states",
+    "link_dynamics",
+    "sample_error_models",
+    "sample_error_models_naive",
+]
+
+#: Refuse sampling requests whose kept samples would exceed this many bytes.
+MAX_SAMPLE_BYTES = 2 * 1024**3
+
+
+@dataclass(frozen=True)
+class ErrorModelSamples:
+    """η, λ, φ for every (parameter sample, state) pair, P = N·S of them.
+
+    Attributes:
+        eta: η = M⁻¹M̂, shape (P, n, n).
+        lam: λ = M⁻¹(h − ĥ), shape (P, n) [rad/s²].
+        phi: φ = M⁻¹, shape (P, n, n) [1/(kg·m²)].
+        q: Sampled configurations, shape (S, nq).
+        v: Sampled velocities, shape (S, nv) [rad/s].
+        xi: Standard-normal draws of the parameters, shape (N, p).
+        seed: Seed of the draw.
+    """
+
+    eta: np.ndarray
+    lam: np.ndarray
+    phi: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    xi: np.ndarray
+    seed: int
+
+    @property
+    def n_parameter_samples(self) -> int:
+        """N."""
+        return self.xi.shape[0]
+
+    @property
+    def n_state_samples(self) -> int:
+        """S."""
+        return self.q.shape[0]
+
+    def bounds(self) -> dict[str, dict[str, np.ndarray]]:
+        """Element-wise min and max of η, λ, φ (Tables 2–4 of the paper)."""
+        return {
+            key: {"min": arr.min(axis=0), "max": arr.max(axis=0)}
+            for key, arr in (("eta", self.eta), ("lambda", self.lam), ("phi", self.phi))
+        }
+
+    def lambda_ratio(self) -> float:
+        """max |λ_i| over max_i Σ_j |φ_ij| · 1 N·m: is Λ ≪ B1 w (Eq. 14's assumption)?"""
+        return float(np.abs(self.lam).max() / np.abs(self.phi).sum(axis=2).max())
+
+
+def _check_counts(n: int, s: int, nv: int) -> None:
+    for label, count in (("parameter samples N", n), ("state samples S", s)):
+        if int(count) != count or count < 2:
+            raise UncertaintyError(f"{label} must be an integer ≥ 2, got {count}", value=count)
+    need = n * s * (2 * nv * nv + nv) * 8
+    if need > MAX_SAMPLE_BYTES:
+        raise UncertaintyError(
+            f"{n} × {s} samples would keep {need / 1024**3:.1f} GiB of models (limit "
+            f"{MAX_SAMPLE_BYTES / 1024**3:.0f} GiB); use fewer samples or states",
+            value=need,
+        )
+
+
+def draw_parameters(spec: UncertaintySpec, n: int, seed: int) -> np.ndarray:
+    """Latin-Hypercube standard-normal draws ξ, shape (n, p) (inverse normal CDF)."""
+    p = len(spec.parameters)
+    if p == 0:
+        return np.zeros((n, 0))
+    u = qmc.LatinHypercube(d=p, seed=np.random.default_rng([seed, 1])).random(n)
+    return norm.ppf(u)
+
+
+def draw_states(robot, spec: UncertaintySpec, s: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Latin-Hypercube states in the box: q (s, nq) and v (s, nv)."""
+    nv = robot.nv
+    u = qmc.LatinHypercube(d=2 * nv, seed=np.random.default_rng([seed, 2])).random(s)
+    lo = np.concatenate([spec.q_range[:, 0], spec.v_range[:, 0]])
+    hi = np.concatenate([spec.q_range[:, 1], spec.v_range[:, 1]])
+    x = lo + u * (hi - lo)
+    q0 = robot.neutral()
+    q = np.array([robot.integrate(q0, dq) for dq in x[:, :nv]])
+    return q, x[:, nv:]
+
+
+def _factors(robot, spec: UncertaintySpec, xi: np.ndarray):
+    """Per-sample link mass scales (N, L), viscous (N, nv) and Coulomb (N, nv)."""
+    n = xi.shape[0]
+    links = [lp.link for lp in robot.links]
+    scale = np.ones((n, len(links)))
+    viscous = np.tile(robot.viscous, (n, 1))
+    coulomb = np.tile(robot.coulomb, (n, 1))
+    joint_index = {j: robot.model.idx_vs[robot.model.getJointId(j)] for j in robot.joint_names}
+    for col, par in enumerate(spec.parameters):
+        factor = 1.0 + par.sigma_percent / 100.0 * xi[:, col]
+        if par.kind == "mass":
+            scale[:, links.index(par.target)] *= factor
+        elif par.kind == "damping":
+            viscous[:, joint_index[par.target]] *= factor
+        else:
+            coulomb[:, joint_index[par.target]] *= factor
+    return scale, viscous, coulomb
+
+
+def link_dynamics(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each massive link's share of M(q) and of C(q, q̇)q̇ + g(q).
+
+    Returns:
+        M_l of shape (L, n, n) and h_l of shape (L, n), with Σ_l M_l = M(q) and
+        Σ_l h_l = C q̇ + g. A mass-matrix column is Y(q, 0, e_j)π − Y(q, 0, 0)π.
+    """
+    n = robot.nv
+    zero = np.zeros(n)
+    y0 = robot.regressor(q, zero, zero)
+    yv = robot.regressor(q, v, zero)
+    ya = np.stack([robot.regressor(q, zero, e) - y0 for e in np.eye(n)], axis=2)  # (n, 10B, n)
+    Ml = np.empty((len(robot.links), n, n))
+    hl = np.empty((len(robot.links), n))
+    for i, lp in enumerate(robot.links):
+        blk = slice(10 * (lp.joint - 1), 10 * lp.joint)
+        Ml[i] = np.einsum("ipj,p->ij", ya[:, blk, :], lp.pi)
+        hl[i] = yv[:, blk] @ lp.pi
+    return Ml, hl
+
+
+def _inverse(M: np.ndarray) -> np.ndarray:
+    """Batched inverse; closed form for 2 × 2 blocks."""
+    if M.shape[-1] == 2:
+        a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+        det = a * d - b * c
+        out = np.empty_like(M)
+        out[:, 0, 0], out[:, 0, 1] = d / det, -b / det
+        out[:, 1, 0], out[:, 1, 1] = -c / det, a / det
+        return out
+    return np.linalg.inv(M)
+
+
+def sample_error_models(
+    robot,
+    spec: UncertaintySpec,
+    n_parameters: int = 1000,
+    n_states: int = 100,
+    *,
+    seed: int = 0,
+    progress: Callable[[int, int], None] | None = None,
+) -> ErrorModelSamples:
+    """Latin-Hypercube Monte Carlo of η, λ, φ over parameters × states (batched).
+
+    Args:
+        robot: The identified model (means k̂).
+        spec: Uncertain parameters and state box.
+        n_parameters: N parameter samples.
+        n_states: S state samples.
+        seed: Seed of both Latin Hypercubes.
+        progress: Called as ``progress(done_states, n_states)``.
+    """
+    _check_counts(n_parameters, n_states, robot.nv)
+    xi = draw_parameters(spec, n_parameters, seed)
+    q, v = draw_states(robot, spec, n_states, seed)
+    scale, viscous, coulomb = _factors(robot, spec, xi)
+    n, N = robot.nv, n_parameters
+    eta = np.empty((n_states, N, n, n))
+    lam = np.empty((n_states, N, n))
+    phi = np.empty((n_states, N, n, n))
+    for s in range(n_states):
+        Ml, hl = link_dynamics(robot, q[s], v[s])
+        sgn = np.sign(v[s])
+        M_hat = Ml.sum(axis=0)
+        h_hat = hl.sum(axis=0) + robot.viscous * v[s] + robot.coulomb * sgn
+        M = np.einsum("kl,lij->kij", scale, Ml)
+        h = scale @ hl + viscous * v[s] + coulomb * sgn
+        phi[s] = _inverse(M)
+        eta[s] = phi[s] @ M_hat
+        lam[s] = np.einsum("kij,kj->ki", phi[s], h - h_hat)
+        if progress is not None:
+            progress(s + 1, n_states)
+    return ErrorModelSamples(
+        eta=eta.reshape(-1, n, n),
+        lam=lam.reshape(-1, n),
+        phi=phi.reshape(-1, n, n),
+        q=q,
+        v=v,
+        xi=xi,
+        seed=seed,
+    )
+
+
+def sample_error_models_naive(
+    robot, spec: UncertaintySpec, n_parameters: int, n_states: int, *, seed: int = 0
+) -> ErrorModelSamples:
+    """Reference loop: a perturbed copy per sample, CRBA and RNEA per state (slow)."""
+    _check_counts(n_parameters, n_states, robot.nv)
+    xi = draw_parameters(spec, n_parameters, seed)
+    q, v = draw_states(robot, spec, n_states, seed)
+    scale, viscous, coulomb = _factors(robot, spec, xi)
+    links = [lp.link for lp in robot.links]
+    n = robot.nv
+    nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
+    eta = np.empty((n_states, n_parameters, n, n))
+    lam = np.empty((n_states, n_parameters, n))
+    phi = np.empty((n_states, n_parameters, n, n))
+    for k in range(n_parameters):
+        plant = robot.perturbed(
+            mass_scale=dict(zip(links, scale[k])),
+            damping=dict(zip(robot.joint_names, viscous[k])),
+            friction=dict(zip(robot.joint_names, coulomb[k])),
+        )
+        for s in range(n_states):
+            M_hat, h_hat = nominal[s]
+            inv = np.linalg.inv(plant.mass_matrix(q[s]))
+            phi[s, k] = inv
+            eta[s, k] = inv @ M_hat
+            lam[s, k] = inv @ (plant.nonlinear_effects(q[s], v[s]) - h_hat)
+    return ErrorModelSamples(
+        eta=eta.reshape(-1, n, n),
+        lam=lam.reshape(-1, n),
+        phi=phi.reshape(-1, n, n),
+        q=q,
+        v=v,
+        xi=xi,
+        seed=seed,
+    )

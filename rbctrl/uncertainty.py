@@ -1,0 +1,220 @@
+"""Uncertain parameters (Eq. (15) of the paper) and the state box they are sampled over.
+
+Each uncertain parameter follows Eq. (15),
+
+.. math:: \\hat k_i(Ω) = \\hat k_i + \\hat k_i σ_i ξ(Ω), \\qquad ξ \\sim \\mathcal N(0, 1),
+
+with σ_i given in percent as in Table 1. Parameters are named
+
+* ``<link>.mass``: scales the link's whole inertia (mass, first moment, rotational inertia),
+  i.e. a mass uncertainty at a fixed centre of mass [kg];
+* ``<joint>.damping``: viscous friction coefficient [N·m·s/rad];
+* ``<joint>.friction``: Coulomb friction torque [N·m].
+
+The specification is read from TOML (see ``urdf/rr_planar.uncertainty.toml``)::
+
+    [parameters]
+    "link1.mass" = { sigma_percent = 0.0653 }      # mean from the URDF (or checked)
+    [states]
+    q = [[0.0, 3.1416], [0.0, 3.1416]]             # [rad], tangent coordinates
+    v = [[-1.0, 1.0], [-1.0, 1.0]]                 # [rad/s]
+
+Joint positions are tangent coordinates about the neutral configuration
+(q = integrate(q₀, δ)), so continuous joints are handled like revolute ones.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import UncertaintyError
+
+try:  # Python ≥ 3.11
+    import tomllib
+except ModuleNotFoundError:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+__all__ = [
+    "DEFAULT_SIGMA_PERCENT",
+    "UncertainParameter",
+    "UncertaintySpec",
+    "default_spec",
+    "load_spec",
+]
+
+#: σ [%] given to every link mass and joint friction when no file is passed.
+DEFAULT_SIGMA_PERCENT = 1.0
+_KINDS = ("mass", "damping", "friction")
+
+
+@dataclass(frozen=True)
+class UncertainParameter:
+    """One uncertain parameter k̂(1 + σ ξ) of Eq. (15).
+
+    Attributes:
+        name: ``"<link>.mass"``, ``"<joint>.damping"`` or ``"<joint>.friction"``.
+        mean: Identified value k̂ (from the URDF).
+        sigma_percent: Standard deviation σ [% of k̂].
+    """
+
+    name: str
+    mean: float
+    sigma_percent: float
+
+    @property
+    def target(self) -> str:
+        """Link or joint name."""
+        return self.name.rsplit(".", 1)[0]
+
+    @property
+    def kind(self) -> str:
+        """``"mass"``, ``"damping"`` or ``"friction"``."""
+        return self.name.rsplit(".", 1)[1]
+
+
+@dataclass(frozen=True)
+class UncertaintySpec:
+    """Uncertain parameters plus the state box of the frozen-state error models.
+
+    Attributes:
+        parameters: The uncertain parameters.
+        q_range: Joint position box in tangent coordinates, shape (nv, 2) [rad].
+        v_range: Joint velocity box, shape (nv, 2) [rad/s].
+    """
+
+    parameters: tuple[UncertainParameter, ...]
+    q_range: np.ndarray
+    v_range: np.ndarray
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Parameter names in order."""
+        return tuple(p.name for p in self.parameters)
+
+    def to_dict(self) -> dict:
+        """JSON-ready description (the ``uncertainty`` block of design.json)."""
+        return {
+            "parameters": [
+                {"name": p.name, "mean": p.mean, "sigma_percent": p.sigma_percent}
+                for p in self.parameters
+            ],
+            "state_ranges": {"q": self.q_range.tolist(), "v": self.v_range.tolist()},
+        }
+
+
+def valid_parameter_names(robot) -> dict[str, float]:
+    """Every parameter name the robot supports, with its identified mean."""
+    out = {f"{lp.link}.mass": lp.mass for lp in robot.links}
+    for i, joint in enumerate(robot.joint_names):
+        idx = robot.model.idx_vs[robot.model.getJointId(joint)]
+        out[f"{joint}.damping"] = float(robot.viscous[idx])
+        out[f"{joint}.friction"] = float(robot.coulomb[idx])
+        del i
+    return out
+
+
+def _check_sigma(name: str, sigma) -> float:
+    try:
+        s = float(sigma)
+    except (TypeError, ValueError) as exc:
+        raise UncertaintyError(f"{name}: sigma_percent must be a number", value=sigma) from exc
+    if not np.isfinite(s) or s < 0.0 or s >= 100.0:
+        raise UncertaintyError(
+            f"{name}: sigma_percent must be finite and in [0, 100), got {s}",
+            element=name,
+            value=s,
+        )
+    return s
+
+
+def _check_range(key: str, value, nv: int) -> np.ndarray:
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise UncertaintyError(f"states.{key} must be numeric pairs", value=value) from exc
+    if arr.shape != (nv, 2):
+        raise UncertaintyError(
+            f"states.{key} must be {nv} [lo, hi] pairs, got shape {arr.shape}", value=arr.shape
+        )
+    if not np.all(np.isfinite(arr)):
+        raise UncertaintyError(f"states.{key} has non-finite bounds", value=arr.tolist())
+    bad = np.nonzero(arr[:, 0] > arr[:, 1])[0]
+    if bad.size:
+        i = int(bad[0])
+        raise UncertaintyError(
+            f"states.{key}[{i}]: lo > hi ({arr[i, 0]} > {arr[i, 1]})", value=arr[i].tolist()
+        )
+    return arr
+
+
+def default_state_box(robot) -> tuple[np.ndarray, np.ndarray]:
+    """Joint limits (clipped to ±π, whole turn for continuous joints) and ±1 rad/s."""
+    q = np.tile([-np.pi, np.pi], (robot.nv, 1))
+    if robot.nq == robot.nv:
+        lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+        hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+        q = np.column_stack([np.maximum(lo, -np.pi), np.minimum(hi, np.pi)])
+    v = np.tile([-1.0, 1.0], (robot.nv, 1))
+    return q, v
+
+
+def default_spec(robot) -> UncertaintySpec:
+    """1 % on every link mass and every non-zero joint friction; default state box."""
+    params = tuple(
+        UncertainParameter(name, mean, DEFAULT_SIGMA_PERCENT)
+        for name, mean in valid_parameter_names(robot).items()
+        if mean > 0.0
+    )
+    q, v = default_state_box(robot)
+    return UncertaintySpec(parameters=params, q_range=q, v_range=v)
+
+
+def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintySpec:
+    """Read an uncertainty TOML for ``robot`` (or the default spec when ``path`` is None).
+
+    Raises:
+        UncertaintyError: Unreadable file, unknown parameter (lists the valid names),
+            σ negative, NaN or ≥ 100 %, a mean that contradicts the URDF, or a bad range.
+    """
+    if path is None:
+        return default_spec(robot)
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise UncertaintyError(
+            f"cannot read uncertainty file {path}: {exc}", value=str(path)
+        ) from exc
+    valid = valid_parameter_names(robot)
+    params = []
+    for name, entry in (data.get("parameters") or {}).items():
+        if name not in valid:
+            raise UncertaintyError(
+                f"unknown uncertain parameter {name!r}; valid names: {', '.join(valid)}",
+                element=name,
+                value=name,
+            )
+        entry = entry if isinstance(entry, dict) else {"sigma_percent": entry}
+        sigma = _check_sigma(name, entry.get("sigma_percent"))
+        mean = valid[name]
+        if "mean" in entry and not np.isclose(float(entry["mean"]), mean, rtol=1e-6):
+            raise UncertaintyError(
+                f"{name}: mean {entry['mean']} in {path.name} differs from the URDF's {mean}",
+                element=name,
+                value=entry["mean"],
+            )
+        params.append(UncertainParameter(name, mean, sigma))
+    q, v = default_state_box(robot)
+    states = data.get("states") or {}
+    if "q" in states:
+        q = _check_range("q", states["q"], robot.nv)
+    if "v" in states:
+        v = _check_range("v", states["v"], robot.nv)
+    return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v)
+
+
+__all__ += ["default_state_box", "valid_parameter_names"]
