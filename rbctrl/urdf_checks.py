@@ -37,6 +37,7 @@ for "no inertia" (ur5 ``tool0``, panda ``panda_link8``) and is accepted like a m
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
@@ -78,6 +79,9 @@ __all__ = [
 #: Largest number of ``<joint>`` elements (fixed ones included). Pinocchio's ``createData``
 #: memory grows cubically (400 joints ≈ 4 GB) and its parser segfaults near 4000 links.
 MAX_JOINTS = 256
+#: XML nesting and size caps; example-robot-data peaks at depth 7 and 3851 elements.
+MAX_XML_DEPTH = 32
+MAX_XML_ELEMENTS = 100_000
 #: Relative tolerance on the PSD and triangle tests of the inertia, times tr(J).
 INERTIA_RTOL = 1e-6
 #: Joint axes with a Euclidean norm below this are "zero" [-].
@@ -160,6 +164,7 @@ class UrdfReport:
         root_link: the one link without a parent.
         joints, links: :class:`JointInfo` and :class:`LinkInfo` records.
         package_dirs: package dirs used to resolve ``package://`` meshes (real paths).
+        sha256: hex SHA-256 of the validated bytes, to tie results to this exact file.
     """
 
     path: Path
@@ -168,6 +173,7 @@ class UrdfReport:
     joints: tuple[JointInfo, ...]
     links: tuple[LinkInfo, ...]
     package_dirs: tuple[Path, ...]
+    sha256: str
 
     @property
     def movable_joints(self) -> tuple[JointInfo, ...]:
@@ -220,7 +226,8 @@ def validate_urdf(
         UrdfError: one of the subclasses listed in the module docstring.
     """
     urdf_path = Path(os.path.realpath(os.fspath(path)))
-    root = _parse_xml(read_untrusted_file(path), str(urdf_path))
+    data = read_untrusted_file(path)
+    root = _parse_xml(data, str(urdf_path))
     if root.tag != "robot":
         raise UrdfXmlError(f"root element is <{root.tag}>, expected <robot>", element=root.tag)
     robot = _name(root, "robot")
@@ -255,14 +262,17 @@ def validate_urdf(
         names = [n for n in (package_name(f) for f in meshes if f) if n]
         dirs = infer_package_dirs(urdf_dir, dict.fromkeys(names))
     else:
+        if isinstance(package_dirs, (str, bytes, os.PathLike)):  # one dir, not its characters
+            package_dirs = [package_dirs]
         dirs = tuple(_package_dir(p) for p in package_dirs)
     links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
-    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs)
+    digest = hashlib.sha256(data).hexdigest()
+    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest)
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
     try:
-        return DET.fromstring(data, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+        root = DET.fromstring(data, forbid_dtd=True, forbid_entities=True, forbid_external=True)
     except defusedxml.DefusedXmlException as exc:
         raise UrdfXmlError(
             f"URDF {where!r}: DTDs and entities are refused ({type(exc).__name__}: {exc})",
@@ -270,6 +280,18 @@ def _parse_xml(data: bytes, where: str) -> ET.Element:
         ) from exc
     except ET.ParseError as exc:
         raise UrdfXmlError(f"URDF {where!r}: malformed XML ({exc})", element=where) from exc
+    count, stack = 0, [(root, 1)]
+    while stack:  # tinyxml-based parsers recurse per nesting level
+        elem, depth = stack.pop()
+        count += 1
+        if depth > MAX_XML_DEPTH or count > MAX_XML_ELEMENTS:
+            raise UrdfXmlError(
+                f"URDF {where!r}: XML deeper than {MAX_XML_DEPTH} levels or with more than "
+                f"{MAX_XML_ELEMENTS} elements (at <{elem.tag}>)",
+                element=elem.tag,
+            )
+        stack.extend((kid, depth + 1) for kid in elem)
+    return root
 
 
 def _name(elem: ET.Element, what: str) -> str:

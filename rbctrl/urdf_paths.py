@@ -111,6 +111,8 @@ def resolve_mesh_path(filename: str, urdf_dir: Path, package_dirs: Sequence[Path
     if not isinstance(filename, str) or not filename.strip() or "\x00" in filename:
         raise UnsafePathError(f"mesh filename {filename!r} is empty or invalid", value=filename)
     base = Path(os.path.realpath(urdf_dir))
+    if isinstance(package_dirs, (str, bytes, os.PathLike)):  # one dir, not its characters
+        package_dirs = [package_dirs]
     dirs = [Path(os.path.realpath(p)) for p in package_dirs]
     if filename.startswith(_PACKAGE):
         return _resolve_package(filename, dirs)

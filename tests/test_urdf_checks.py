@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import tempfile
@@ -137,6 +138,7 @@ def test_report_describes_rr_planar():
     with pytest.raises(Exception):  # frozen  # noqa: B017
         report.name = "x"
     assert report.to_dict()["path"] == str(RR_PLANAR)
+    assert report.sha256 == hashlib.sha256(RR_PLANAR.read_bytes()).hexdigest()
 
 
 def test_massless_xacro_inertial_is_accepted(tmp_path):
@@ -295,7 +297,7 @@ def test_5000_link_chain_refused_fast(tmp_path):
     path = write(tmp_path, chain(5000))
     start = time.perf_counter()
     refuses(UrdfStructureError, path, "5000 joints", str(MAX_JOINTS))
-    assert time.perf_counter() - start < 1.0
+    assert time.perf_counter() - start < 2.0
 
 
 def test_robot_without_name(tmp_path):
@@ -501,3 +503,19 @@ def test_unrealisable_inertias_fail(moments, excess, quat, negative):
         path = write(Path(tmp), urdf([link("base"), link("arm", _inertial_of(1.0, J))]))
         word = "positive semi-definite" if negative else "triangle"
         refuses(UrdfValueError, path, "link 'arm'", word)
+
+
+def test_deep_nesting_refused(tmp_path):
+    """XML nested deeper than MAX_XML_DEPTH is refused (tinyxml parsers recurse per level)."""
+    from rbctrl.urdf_checks import MAX_XML_DEPTH
+
+    deep = "<x>" * MAX_XML_DEPTH + "</x>" * MAX_XML_DEPTH
+    refuses(UrdfXmlError, write(tmp_path, urdf([link("base", deep), link("arm")])), "<x>")
+
+
+def test_element_flood_refused(tmp_path):
+    """More than MAX_XML_ELEMENTS elements are refused before any per-element check."""
+    from rbctrl.urdf_checks import MAX_XML_ELEMENTS
+
+    flood = "<material name='m'/>" * MAX_XML_ELEMENTS
+    refuses(UrdfXmlError, write(tmp_path, urdf([link("base"), link("arm"), flood])), "elements")

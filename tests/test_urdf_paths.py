@@ -211,3 +211,11 @@ def test_resolve_rejects_nul_and_non_string(tree):
     for bad in ("a\x00b.stl", None, ""):
         with pytest.raises(UnsafePathError):
             resolve_mesh_path(bad, tree["urdf_dir"], [tree["share"]])
+
+
+def test_single_string_package_dir(tree):
+    """A package dir given as one string is one dir, never split into characters like '/'."""
+    path = write(tree, "package://etc/passwd")
+    refuses(UrdfFileError, path, "package://etc/passwd", str(tree["share"]))
+    with pytest.raises(UrdfFileError):
+        resolve_mesh_path("package://etc/passwd", tree["urdf_dir"], str(tree["share"]))
