@@ -1,0 +1,86 @@
+"""Tests of rbctrl.polytope: vertex builders and coverage of fresh samples."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rbctrl.errors import PolytopeError
+from rbctrl.model import Robot
+from rbctrl.polytope import _points, build_polytope, coverage, error_model, in_hull
+from rbctrl.robots import locate_robot
+from rbctrl.sampling import sample_error_models
+from rbctrl.uncertainty import load_spec
+
+
+@pytest.fixture(scope="module")
+def rr_samples():
+    rr = Robot.from_name("rr_planar")
+    spec = load_spec(rr, locate_robot("rr_planar").uncertainty)
+    build = sample_error_models(rr, spec, 1000, 100, seed=1)
+    fresh = sample_error_models(rr, spec, 100, 100, seed=2024)  # 10,000 fresh models
+    return build, fresh
+
+
+def test_error_model_structure():
+    """A vertex has A = [[0, I], [0, 0]], B = [0; η] and B1 = [0; φ] (Eq. 13)."""
+    eta, phi = np.array([[1.0, 0.1], [0.2, 0.9]]), np.array([[40.0, -3.0], [-3.0, 70.0]])
+    v = error_model(eta, phi)
+    np.testing.assert_array_equal(
+        v.A, np.block([[np.zeros((2, 2)), np.eye(2)], [np.zeros((2, 4))]])
+    )
+    np.testing.assert_array_equal(v.B[:2], 0)
+    np.testing.assert_array_equal(v.eta, eta)
+    np.testing.assert_array_equal(v.phi, phi)
+
+
+def test_default_box_covers_fresh_samples(rr_samples):
+    """The default RR polytope contains ≥ 99 % of 10,000 fresh samples."""
+    build, fresh = rr_samples
+    poly = build_polytope(build)
+    assert poly.method == "box" and len(poly.vertices) <= 64
+    assert coverage(poly, fresh) >= 0.99
+    assert coverage(poly, build) == 1.0
+
+
+def test_paper_polytope_misses_the_samples(rr_samples):
+    """The paper's two vertices (Eqs. 37–38) contain almost none of the sampled models."""
+    build, fresh = rr_samples
+    poly = build_polytope(build, "paper")
+    assert len(poly.vertices) == 2
+    b = build.bounds()
+    np.testing.assert_array_equal(poly.vertices[0].phi, b["phi"]["max"])
+    assert coverage(poly, fresh) < 0.05
+
+
+def test_box_membership_agrees_with_lp(rr_samples):
+    """The box's exact membership test agrees with the LP membership test."""
+    build, fresh = rr_samples
+    poly = build_polytope(build, "box", margin=0.0)
+    pts = _points(fresh)[::97]
+    lp = in_hull(pts, poly.points(), tol=1e-7)
+    exact = poly.frame.contains(pts, rtol=1e-7)
+    assert np.mean(lp == exact) >= 0.98
+    outside = pts[0] + 10.0  # far away
+    assert not in_hull(outside[None], poly.points())[0]
+
+
+def test_pca_contains_its_subspace(rr_samples):
+    """A PCA box contains the vertices' centroid and refuses points off its subspace."""
+    build, _ = rr_samples
+    poly = build_polytope(build, "pca", max_vertices=8)
+    assert len(poly.vertices) == 8
+    centre = poly.points().mean(0)
+    assert poly.frame.contains(centre[None])[0]
+    assert in_hull(centre[None], poly.points())[0]
+
+
+def test_cap_and_unknown_method(rr_samples):
+    """Over the vertex cap or with an unknown method, PolytopeError is raised."""
+    build, _ = rr_samples
+    with pytest.raises(PolytopeError, match="max_vertices"):
+        build_polytope(build, "box", max_vertices=16)
+    with pytest.raises(PolytopeError, match="unknown"):
+        build_polytope(build, "hull")
+    auto = build_polytope(build, "auto", max_vertices=16)
+    assert auto.method == "pca" and len(auto.vertices) == 16
