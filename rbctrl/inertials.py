@@ -71,12 +71,12 @@ def _inertia_in_link(inertial) -> pin.Inertia:
     return pin.Inertia(mass, xyz, rot @ inertia_com @ rot.T)
 
 
-def link_parameters(model: pin.Model, urdf_path: Path) -> tuple[LinkParameters, ...]:
+def link_parameters(model: pin.Model, urdf: Path | bytes) -> tuple[LinkParameters, ...]:
     """Per-link dynamic parameters π_l of every massive link carried by a moving joint.
 
     Args:
         model: Pinocchio model built from ``urdf_path`` (possibly reduced).
-        urdf_path: The URDF file, already validated.
+        urdf: The validated URDF, as a path or as its bytes.
 
     Returns:
         One entry per massive link attached to a joint ≥ 1, in Pinocchio frame order.
@@ -85,7 +85,7 @@ def link_parameters(model: pin.Model, urdf_path: Path) -> tuple[LinkParameters, 
         ModelError: The sum of the link parameters of a body does not reproduce Pinocchio's
             body inertia (a URDF construct rbctrl does not understand).
     """
-    root = ET.parse(str(urdf_path)).getroot()
+    root = ET.fromstring(urdf) if isinstance(urdf, bytes) else ET.parse(str(urdf)).getroot()
     inertials = {}
     for link in root.findall("link"):
         inertial = link.find("inertial")

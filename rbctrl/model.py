@@ -105,14 +105,21 @@ class Robot:
             UrdfError: The file fails validation (see :mod:`rbctrl.urdf_checks`).
             ModelError: Branching tree without ``tip``, unknown joints, singular M.
         """
+        import hashlib
+
         from .urdf_checks import validate_urdf
+        from .urdf_paths import read_untrusted_file
 
         path = Path(path).expanduser().absolute()
-        dirs = [Path(p).expanduser().absolute() for p in (package_dirs or [path.parent])]
-        report = validate_urdf(path, package_dirs=dirs)
-        full = pin.buildModelFromUrdf(str(path))
+        report = validate_urdf(path, package_dirs=package_dirs)
+        dirs = list(report.package_dirs) or [path.parent]
+        # Pinocchio parses exactly the bytes that were validated (no swap in between).
+        raw = read_untrusted_file(path)
+        if hashlib.sha256(raw).hexdigest() != report.sha256:
+            raise ModelError(f"{path} changed while it was being loaded", value=str(path))
+        full = pin.buildModelFromXML(raw.decode("utf-8"))
         model, tip_name = reduce_to_chain(full, locked_joints=locked_joints, tip=tip)
-        links = link_parameters(model, path)
+        links = link_parameters(model, raw)
 
         def load_visuals(reduced=model, full=full):
             geom = pin.buildGeomFromUrdf(

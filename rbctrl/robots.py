@@ -51,7 +51,6 @@ EXAMPLE_ROBOTS: dict[str, str] = {
     "kinova": "kinova_description/robots/kinova.urdf",
     "z1": "z1_description/urdf/z1.urdf",
     "xarm7": "xarm_description/urdf/xarm7.urdf",
-    "double_pendulum": "double_pendulum_description/urdf/double_pendulum.urdf",
 }
 
 #: Robots shipped inside rbctrl (``urdf/`` at the top of the repository).
