@@ -1,8 +1,220 @@
-"""Command-line interface (placeholder until the CLI lands)."""
+"""The ``rbctrl`` command: a thin layer over the same functions the notebooks call.
+
+Every error prints one line on stderr and exits with status 2 (no traceback; set
+``RBCTRL_DEBUG=1`` to see one). Output files are written atomically.
+"""
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from . import __version__
+from .errors import RbctrlError
+
+__all__ = ["main"]
+
+EXAMPLES = {
+    "info": "rbctrl info rr_planar\n  rbctrl info ur5 --json\n  rbctrl info ./my_arm.urdf",
+    "uncertainty": "rbctrl uncertainty rr_planar --samples 1000 --states 100 --json unc.json\n"
+    "  rbctrl uncertainty panda --uncertainty panda.toml --seed 3",
+    "design": "rbctrl design rr_planar --out design.json\n"
+    "  rbctrl design ur5 --alpha 2 --radius 200 --damping 0.5 --out ur5.json\n"
+    "  rbctrl design rr_planar --paper --out paper.json",
+    "simulate": "rbctrl simulate design.json --experiment all --out results/\n"
+    "  rbctrl simulate design.json --experiment montecarlo --plants 200 --out mc/",
+    "animate": "rbctrl animate results/ --out motion.html",
+    "demo": "rbctrl demo\n  rbctrl demo --robot ur5 --quick --out ur5-out",
+}
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="rbctrl",
+        description="Certified robust H-infinity computed-torque control from a URDF.",
+        epilog="Sign convention: e = q_ref - q, x = [e; de], u = -K x.",
+    )
+    parser.add_argument("--version", action="version", version=f"rbctrl {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    def add(name: str, help_: str) -> argparse.ArgumentParser:
+        return sub.add_parser(
+            name,
+            help=help_,
+            description=help_,
+            epilog="examples:\n  " + EXAMPLES[name],
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
+
+    p = add("info", "Degrees of freedom, joints, masses, friction and limits of an arm.")
+    p.add_argument("robot", help="URDF path or robot name (rr_planar, ur5, panda, ...)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+
+    p = add("uncertainty", "Monte Carlo bounds of eta, lambda, phi (Tables 2-4) and coverage.")
+    _robot_args(p)
+    p.add_argument("--json", type=Path, metavar="FILE", help="write the bounds as JSON")
+
+    p = add("design", "Robust H-infinity state-feedback design over the polytope (Eq. 35).")
+    _robot_args(p)
+    p.add_argument("--polytope", default="auto", help="auto | box | pca | paper")
+    p.add_argument("--alpha", type=float, help="pole region: Re s < -alpha [1/s]")
+    p.add_argument("--radius", type=float, help="pole region: |s| < radius [1/s]")
+    p.add_argument("--damping", type=float, help="pole region: damping ratio >= zeta")
+    p.add_argument("--rho", type=float, help="control penalty in z = [x; rho u]")
+    p.add_argument("--paper", action="store_true", help="solve Eq. (35) literally")
+    p.add_argument("--out", type=Path, required=True, metavar="design.json")
+
+    p = add("simulate", "Simulate H-infinity vs PD: the paper's experiments (Figs. 3-7).")
+    p.add_argument("design", type=Path, help="design.json written by 'rbctrl design'")
+    p.add_argument(
+        "--experiment",
+        default="all",
+        choices=["step", "circle", "disturbance", "montecarlo", "all"],
+    )
+    p.add_argument("--plants", type=int, default=20, help="Monte Carlo plants")
+    p.add_argument("--noise", type=float, help="sensor noise std on q [rad]")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--quick", action="store_true", help="short horizons (tests)")
+    p.add_argument("--out", type=Path, required=True, metavar="DIR")
+
+    p = add("animate", "Replay simulation results as one offline HTML animation.")
+    p.add_argument("results", type=Path, help="folder written by 'rbctrl simulate'")
+    p.add_argument("--out", type=Path, required=True, metavar="FILE.html")
+
+    p = add("demo", "The paper's whole case study: tables, design, experiments, report.")
+    p.add_argument("--robot", default="rr_planar", help="URDF path or robot name")
+    p.add_argument("--quick", action="store_true", help="fewer samples, shorter runs")
+    p.add_argument("--out", type=Path, default=Path("rbctrl-out"), metavar="DIR")
+    p.add_argument("--seed", type=int, default=0)
+    return parser
+
+
+def _robot_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("robot", help="URDF path or robot name (rr_planar, ur5, panda, ...)")
+    p.add_argument("--uncertainty", type=Path, metavar="FILE", help="uncertainty TOML")
+    p.add_argument("--samples", type=int, default=1000, help="parameter samples N")
+    p.add_argument("--states", type=int, default=100, help="state samples S")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random draw")
+
+
+def _info(args) -> int:
+    from .info import robot_info, robot_info_text
+    from .model import Robot
+
+    robot = Robot.from_name(args.robot)
+    if args.json:
+        print(json.dumps(robot_info(robot), indent=2))
+    else:
+        print(robot_info_text(robot))
+    return 0
+
+
+def _uncertainty(args) -> int:
+    from .io import write_json
+    from .pipeline import run_uncertainty
+
+    result = run_uncertainty(
+        args.robot,
+        uncertainty=args.uncertainty,
+        n_parameters=args.samples,
+        n_states=args.states,
+        seed=args.seed,
+        verbose=True,
+    )
+    print(result.text())
+    if args.json:
+        write_json(args.json, result.to_dict())
+        print(f"wrote {args.json}")
+    return 0
+
+
+def _design(args) -> int:
+    from .pipeline import run_design
+
+    design = run_design(
+        args.robot,
+        uncertainty=args.uncertainty,
+        n_parameters=args.samples,
+        n_states=args.states,
+        seed=args.seed,
+        polytope=args.polytope,
+        alpha=args.alpha,
+        radius=args.radius,
+        damping=args.damping,
+        rho=args.rho,
+        paper=args.paper,
+        out=args.out,
+        verbose=True,
+    )
+    print(design.summary())
+    print(f"wrote {args.out}")
+    return 0
+
+
+def _simulate(args) -> int:
+    from .pipeline import run_simulate
+
+    run_simulate(
+        args.design,
+        experiment=args.experiment,
+        plants=args.plants,
+        noise=args.noise,
+        seed=args.seed,
+        quick=args.quick,
+        out=args.out,
+        verbose=True,
+    )
+    print(f"wrote {args.out / 'results.json'} and {args.out / 'figures'}")
+    return 0
+
+
+def _animate(args) -> int:
+    from .pipeline import run_animate
+
+    info = run_animate(args.results, args.out)
+    print(f"wrote {args.out} ({info})")
+    return 0
+
+
+def _demo(args) -> int:
+    from .demo import run_demo
+
+    out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
+    print(f"report: {out / 'report.html'}")
+    return 0
+
+
+COMMANDS = {
+    "info": _info,
+    "uncertainty": _uncertainty,
+    "design": _design,
+    "simulate": _simulate,
+    "animate": _animate,
+    "demo": _demo,
+}
+
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``rbctrl`` command."""
-    return 0
+    """Entry point of the ``rbctrl`` command; returns the exit status."""
+    args = _parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except KeyboardInterrupt:
+        print("rbctrl: interrupted", file=sys.stderr)
+        return 130
+    except RbctrlError as exc:
+        print(f"rbctrl: error: {exc}".splitlines()[0], file=sys.stderr)
+        return 2
+    except Exception as exc:  # noqa: BLE001 - one line, never a traceback
+        if os.environ.get("RBCTRL_DEBUG"):
+            raise
+        msg = f"rbctrl: internal error: {type(exc).__name__}: {exc}".splitlines()[0]
+        print(msg, file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

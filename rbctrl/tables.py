@@ -1,0 +1,39 @@
+"""Plain-text tables of the Monte Carlo bounds (Tables 2–4 of the paper)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .paper import TABLE2, TABLE3, TABLE4
+
+__all__ = ["bounds_table"]
+
+_PAPER = {"eta": TABLE2, "lambda": TABLE3, "phi": TABLE4}
+_TITLE = {
+    "eta": "Table 2: eta = M^-1 M_hat",
+    "lambda": "Table 3: lambda = M^-1 (h - h_hat) [rad/s^2]",
+    "phi": "Table 4: phi = M^-1 [1/(kg m^2)]",
+}
+
+
+def bounds_table(key: str, bounds: dict, *, with_paper: bool = False) -> str:
+    """One table of element-wise min/max, with the paper's values beside ours.
+
+    Args:
+        key: ``"eta"``, ``"lambda"`` or ``"phi"``.
+        bounds: ``{"min": array, "max": array}``.
+        with_paper: Add the paper's columns (only meaningful for the RR arm).
+    """
+    lo, hi = np.asarray(bounds["min"]), np.asarray(bounds["max"])
+    paper = _PAPER[key] if with_paper and lo.shape == _PAPER[key]["min"].shape else None
+    head = f"{'entry':<10}{'min (ours)':>14}{'max (ours)':>14}"
+    if paper is not None:
+        head += f"{'min (paper)':>14}{'max (paper)':>14}"
+    lines = [_TITLE[key], head, "-" * len(head)]
+    for idx in np.ndindex(lo.shape):
+        name = key[:3] + "".join(str(i + 1) for i in idx)
+        row = f"{name:<10}{lo[idx]:>14.6g}{hi[idx]:>14.6g}"
+        if paper is not None:
+            row += f"{paper['min'][idx]:>14.6g}{paper['max'][idx]:>14.6g}"
+        lines.append(row)
+    return "\n".join(lines)
