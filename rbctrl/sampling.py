@@ -17,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 from scipy.stats import norm, qmc
 
 from .errors import UncertaintyError
@@ -193,18 +194,29 @@ def sample_error_models(
     eta = np.empty((n_states, N, n, n))
     lam = np.empty((n_states, N, n))
     phi = np.empty((n_states, N, n, n))
-    for s in range(n_states):
-        Ml, hl = link_dynamics(robot, q[s], v[s])
-        sgn = np.sign(v[s])
-        M_hat = Ml.sum(axis=0)
-        h_hat = hl.sum(axis=0) + robot.viscous * v[s] + robot.coulomb * sgn
-        M = np.einsum("kl,lij->kij", scale, Ml)
-        h = scale @ hl + viscous * v[s] + coulomb * sgn
-        phi[s] = _inverse(M)
-        eta[s] = phi[s] @ M_hat
-        lam[s] = np.einsum("kij,kj->ki", phi[s], h - h_hat)
+    chunk = max(1, min(n_states, 2_000_000 // max(1, N * n * n)))
+    for start in range(0, n_states, chunk):
+        sl = slice(start, min(start + chunk, n_states))
+        shares = [link_dynamics(robot, qs, vs) for qs, vs in zip(q[sl], v[sl])]
+        Ml = np.stack([m for m, _ in shares])  # (s, L, n, n)
+        hl = np.stack([h for _, h in shares])  # (s, L, n)
+        vel, sgn = v[sl], np.sign(v[sl])
+        M_hat = Ml.sum(axis=1)  # (s, n, n)
+        h_hat = hl.sum(axis=1) + robot.viscous * vel + robot.coulomb * sgn  # (s, n)
+        ns = Ml.shape[0]
+        M = np.matmul(scale, Ml.reshape(ns, -1, n * n)).reshape(ns, N, n, n)
+        dh = (
+            np.matmul(scale, hl)
+            + viscous[None] * vel[:, None]
+            + coulomb[None] * sgn[:, None]
+            - h_hat[:, None]
+        )
+        inv = _inverse(M.reshape(-1, n, n)).reshape(M.shape)
+        phi[sl] = inv
+        eta[sl] = np.matmul(inv.reshape(ns, N * n, n), M_hat).reshape(ns, N, n, n)
+        lam[sl] = np.einsum("skij,skj->ski", inv, dh)
         if progress is not None:
-            progress(s + 1, n_states)
+            progress(sl.stop, n_states)
     return ErrorModelSamples(
         eta=eta.reshape(-1, n, n),
         lam=lam.reshape(-1, n),
@@ -236,12 +248,17 @@ def sample_error_models_naive(
             damping=dict(zip(robot.joint_names, viscous[k])),
             friction=dict(zip(robot.joint_names, coulomb[k])),
         )
+        model, data = plant.model, plant.data
         for s in range(n_states):
             M_hat, h_hat = nominal[s]
-            inv = np.linalg.inv(plant.mass_matrix(q[s]))
+            M = pin.crba(model, data, q[s])
+            M = np.triu(M) + np.triu(M, 1).T
+            h = pin.nonLinearEffects(model, data, q[s], v[s])
+            h = h + plant.viscous * v[s] + plant.coulomb * np.sign(v[s])
+            inv = np.linalg.inv(M)
             phi[s, k] = inv
             eta[s, k] = inv @ M_hat
-            lam[s, k] = inv @ (plant.nonlinear_effects(q[s], v[s]) - h_hat)
+            lam[s, k] = inv @ (h - h_hat)
     return ErrorModelSamples(
         eta=eta.reshape(-1, n, n),
         lam=lam.reshape(-1, n),
