@@ -287,11 +287,12 @@ def _placements(
 
 
 def _camera(vis, points: np.ndarray) -> None:
-    """Aim meshcat's default camera (three.js frame: y up) at the scene from a 3/4 view."""
+    """Aim meshcat's default camera (three.js frame: y up) at the scene from the world -y
+    side, a little above and to the right: planar arms moving in the x-z plane face it."""
     centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
     radius = max(float(np.max(np.linalg.norm(points - centre, axis=1))), 0.2)
     distance = 2.2 * radius + float(np.linalg.norm(centre))
-    direction = np.array([1.0, 0.6, 0.8]) / np.linalg.norm([1.0, 0.6, 0.8])
+    direction = np.array([0.35, 0.45, 1.0]) / np.linalg.norm([0.35, 0.45, 1.0])  # world -y side
     vis["/Cameras/default/rotated/<object>"].set_property("position", list(distance * direction))
 
 
