@@ -94,13 +94,26 @@ def _check_counts(n: int, s: int, nv: int) -> None:
         )
 
 
-def draw_parameters(spec: UncertaintySpec, n: int, seed: int) -> np.ndarray:
-    """Latin-Hypercube standard-normal draws ξ, shape (n, p) (inverse normal CDF)."""
+def draw_parameters(
+    spec: UncertaintySpec, n: int, seed: int, *, truncate: float | None = None
+) -> np.ndarray:
+    """Latin-Hypercube standard-normal draws ξ, shape (n, p) (inverse normal CDF).
+
+    Args:
+        truncate: If given, ξ follows the normal truncated to [−c, c]; c = 1 reads σ as
+            the paper's "maximum percentual standard deviation" (Eq. 15), which reproduces
+            its Table 2.
+    """
     p = len(spec.parameters)
     if p == 0:
         return np.zeros((n, 0))
     u = qmc.LatinHypercube(d=p, seed=np.random.default_rng([seed, 1])).random(n)
-    return norm.ppf(u)
+    if truncate is None:
+        return norm.ppf(u)
+    if not np.isfinite(truncate) or truncate <= 0:
+        raise UncertaintyError(f"truncate must be > 0, got {truncate}", value=truncate)
+    lo, hi = norm.cdf(-truncate), norm.cdf(truncate)
+    return norm.ppf(lo + u * (hi - lo))
 
 
 def draw_states(robot, spec: UncertaintySpec, s: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -174,6 +187,7 @@ def sample_error_models(
     n_states: int = 100,
     *,
     seed: int = 0,
+    truncate: float | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> ErrorModelSamples:
     """Latin-Hypercube Monte Carlo of η, λ, φ over parameters × states (batched).
@@ -184,10 +198,11 @@ def sample_error_models(
         n_parameters: N parameter samples.
         n_states: S state samples.
         seed: Seed of both Latin Hypercubes.
+        truncate: Truncate ξ to [−c, c] (see :func:`draw_parameters`).
         progress: Called as ``progress(done_states, n_states)``.
     """
     _check_counts(n_parameters, n_states, robot.nv)
-    xi = draw_parameters(spec, n_parameters, seed)
+    xi = draw_parameters(spec, n_parameters, seed, truncate=truncate)
     q, v = draw_states(robot, spec, n_states, seed)
     scale, viscous, coulomb = _factors(robot, spec, xi)
     n, N = robot.nv, n_parameters

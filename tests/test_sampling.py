@@ -111,3 +111,12 @@ def test_progress_reported(rr, rr_spec):
     sample_error_models(rr, rr_spec, 4, 6, progress=lambda d, t: seen.append((d, t)))
     assert seen[-1] == (6, 6) and all(t == 6 for _, t in seen)
     assert [d for d, _ in seen] == sorted(d for d, _ in seen)
+
+
+def test_truncated_draws_stay_in_bounds(rr, rr_spec):
+    """With truncate=1 every ξ lies in [−1, 1] and still covers most of it."""
+    s = sample_error_models(rr, rr_spec, 500, 2, seed=4, truncate=1.0)
+    assert np.abs(s.xi).max() <= 1.0
+    assert np.abs(s.xi).max() > 0.99
+    with pytest.raises(UncertaintyError):
+        sample_error_models(rr, rr_spec, 5, 2, truncate=-1.0)
