@@ -1,0 +1,70 @@
+"""Tests of rbctrl.cli: commands, JSON outputs and one-line errors with exit status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from rbctrl.cli import main
+
+
+def test_info_text_and_json(capsys):
+    """`rbctrl info` prints the joints; with --json the masses and friction as JSON."""
+    assert main(["info", "rr_planar"]) == 0
+    out = capsys.readouterr().out
+    assert "joint1" in out and "2 DoF" in out
+    assert main(["info", "ur5", "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["nv"] == 6 and len(info["joints"]) == 6
+    assert info["joints"][0]["name"] == "shoulder_pan_joint"
+
+
+def test_uncertainty_json(tmp_path, capsys):
+    """`rbctrl uncertainty --json` writes the bounds and the coverage of each method."""
+    out = tmp_path / "u.json"
+    code = main(
+        ["uncertainty", "rr_planar", "--samples", "50", "--states", "20", "--json", str(out)]
+    )
+    assert code == 0
+    data = json.loads(out.read_text())
+    for key in ("eta", "lambda", "phi"):
+        assert set(data[key]) == {"min", "max"}
+    assert len(data["phi"]["min"]) == 2 and len(data["phi"]["min"][0]) == 2
+    assert set(data["coverage"]) == {"paper", "box"}
+    assert data["coverage"]["box"] > data["coverage"]["paper"]
+    assert "Table 4" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["info", "no_such_robot"], "unknown robot"),
+        (["info", "/nonexistent/arm.urdf"], "arm.urdf"),
+        (["uncertainty", "rr_planar", "--samples", "1"], "≥ 2"),
+    ],
+)
+def test_errors_are_one_line_exit_2(argv, needle, capsys):
+    """Bad input prints one line on stderr and returns exit status 2."""
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and needle in err and err.startswith("rbctrl: error:")
+
+
+def test_hostile_urdf_from_the_shell(tmp_path):
+    """The installed command refuses a hostile URDF with one line, exit 2, no traceback."""
+    bad = tmp_path / "bad.urdf"
+    bad.write_text(
+        '<robot name="x"><link name="a"><inertial><mass value="-1"/></inertial></link></robot>'
+    )
+    proc = subprocess.run(
+        [sys.executable, "-m", "rbctrl.cli", "info", str(bad)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
+    assert "mass" in proc.stderr
