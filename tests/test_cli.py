@@ -56,8 +56,10 @@ def test_errors_are_one_line_exit_2(argv, needle, capsys):
 def test_hostile_urdf_from_the_shell(tmp_path):
     """The installed command refuses a hostile URDF with one line, exit 2, no traceback."""
     bad = tmp_path / "bad.urdf"
+    inertia = '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>'
     bad.write_text(
-        '<robot name="x"><link name="a"><inertial><mass value="-1"/></inertial></link></robot>'
+        f'<robot name="x"><link name="a"><inertial><mass value="-1"/>{inertia}'
+        "</inertial></link></robot>"
     )
     proc = subprocess.run(
         [sys.executable, "-m", "rbctrl.cli", "info", str(bad)],
