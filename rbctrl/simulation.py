@@ -119,17 +119,24 @@ class _Plant:
         self.Fv, self.Fc = np.array(robot.viscous), np.array(robot.coulomb)
         self.stick = friction == "stick_slip" and bool(np.any(self.Fc > 0))
         self.v_eps = v_eps
+        self._cache: dict = {}
 
     def _int(self, q, dq):
         return q + dq if self.euclid else pin.integrate(self.m, q, dq)
 
     def step(self, q, v, net, h):
         """One RK4 step of size h [s] under the held net torque τ − τ_d."""
-        sgn = np.sign(v)
         if self.stick:
             cand = np.abs(v) <= self.v_eps
             if cand.any():
-                return self._constrained(q, np.where(cand, 0.0, v), net, h, cand, sgn)
+                v, stuck, sgn = self.stick_check(q, v, net, cand)
+                if stuck.any():
+                    return self._constrained(q, v, net, h, stuck, sgn)
+                return self._free(q, v, net, h, sgn)
+        return self._free(q, v, net, h, np.sign(v))
+
+    def _free(self, q, v, net, h, sgn):
+        """RK4 with the Coulomb signs ``sgn`` frozen over the step (one ABA per stage)."""
         m, d, Fv = self.m, self.d, self.Fv
         netc = net - self.Fc * sgn
         a1 = pin.aba(m, d, q, v, netc - Fv * v)
@@ -145,39 +152,70 @@ class _Plant:
             vn[vn * sgn < 0] = 0.0
         return qn, vn
 
-    def _accel(self, q, v, net, stuck, slip):
-        """Accelerations with a = 0 on ``stuck``, and the holding torques λ there."""
-        free = ~stuck
-        a = np.zeros(self.n)
-        if not free.any():
-            lam = net - pin.rnea(self.m, self.d, q, v, a)
-            return a, lam
-        M = pin.crba(self.m, self.d, q)
-        M = np.triu(M) + np.triu(M, 1).T
-        b = pin.nonLinearEffects(self.m, self.d, q, v)
-        rhs = net - b - self.Fv * v - self.Fc * slip
-        a[free] = np.linalg.solve(M[np.ix_(free, free)], rhs[free])
-        lam = net - b - M @ a
-        return a, lam
+    def stick_check(self, q, v, net, cand):
+        """Static-friction check of the candidates ``cand`` (mask, |q̇_i| ≤ v_eps).
 
-    def _constrained(self, q, v, net, h, stuck, sgn):
-        slip = np.where(stuck, 0.0, sgn)
+        Returns:
+            (q̇ with the candidates zeroed, mask of the joints that stay stuck, Coulomb
+            signs for the step: sign(q̇) if moving, sign(λ) if released, 0 if stuck).
+        """
+        v = np.where(cand, 0.0, v)
+        stuck = cand.copy()
+        slip = np.where(cand, 0.0, np.sign(v))
         while True:
             _, lam = self._accel(q, v, net, stuck, slip)
             viol = np.where(stuck, np.abs(lam) - self.Fc, -np.inf)
             i = int(np.argmax(viol))
             if viol[i] <= 0.0:
-                break
+                return v, stuck, slip
             stuck[i], slip[i] = False, np.sign(lam[i])
+            if not stuck.any():
+                return v, stuck, slip
+
+    def _reduced(self, stuck, q):
+        """Pinocchio model with the ``stuck`` joints locked at q (cached per episode)."""
+        m = self.m
+        locked = [j for j in range(1, m.njoints) if stuck[m.idx_vs[j]]]
+        lq = np.concatenate([q[m.idx_qs[j] : m.idx_qs[j] + m.nqs[j]] for j in locked])
+        key = (tuple(locked), lq.tobytes())
+        hit = self._cache.get(key)
+        if hit is None:
+            if len(self._cache) > 32:
+                self._cache.clear()
+            rm = pin.buildReducedModel(m, locked, q)
+            free = [j for j in range(1, m.njoints) if j not in locked]
+            fv = np.concatenate([np.arange(m.idx_vs[j], m.idx_vs[j] + m.nvs[j]) for j in free])
+            fq = np.concatenate([np.arange(m.idx_qs[j], m.idx_qs[j] + m.nqs[j]) for j in free])
+            hit = self._cache[key] = (rm, rm.createData(), fv, fq)
+        return hit
+
+    def _accel(self, q, v, net, stuck, slip, need_lam=True):
+        """Accelerations with a = 0 on ``stuck`` (ABA of the model with those joints
+        locked), and the torques λ = τ − τ_d − RNEA(q, q̇, a) static friction must supply."""
+        a = np.zeros(self.n)
+        if stuck.all():
+            pass
+        elif stuck.any():
+            rm, rd, fv, fq = self._reduced(stuck, q)
+            rhs = net - self.Fv * v - self.Fc * slip
+            a[fv] = pin.aba(rm, rd, q[fq], v[fv], rhs[fv])
+        else:
+            a = pin.aba(self.m, self.d, q, v, net - self.Fv * v - self.Fc * slip)
+        if not need_lam:
+            return a, None
+        return a, net - pin.rnea(self.m, self.d, q, v, a)
+
+    def _constrained(self, q, v, net, h, stuck, slip):
+        """RK4 of the free joints with the ``stuck`` ones held (a = 0, q̇ = 0)."""
         if stuck.all():
             return q, v
-        a1, _ = self._accel(q, v, net, stuck, slip)
+        a1, _ = self._accel(q, v, net, stuck, slip, False)
         q2, v2 = self._int(q, 0.5 * h * v), v + 0.5 * h * a1
-        a2, _ = self._accel(q2, v2, net, stuck, slip)
+        a2, _ = self._accel(q2, v2, net, stuck, slip, False)
         q3, v3 = self._int(q, 0.5 * h * v2), v + 0.5 * h * a2
-        a3, _ = self._accel(q3, v3, net, stuck, slip)
+        a3, _ = self._accel(q3, v3, net, stuck, slip, False)
         q4, v4 = self._int(q, h * v3), v + h * a3
-        a4, _ = self._accel(q4, v4, net, stuck, slip)
+        a4, _ = self._accel(q4, v4, net, stuck, slip, False)
         qn = self._int(q, (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4))
         vn = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
         vn[vn * slip < 0] = 0.0
@@ -389,11 +427,18 @@ def _run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
         n0, n1 = t0 - d0, t1 - d1
         for _ in range(sub):
             if stick and (abs(v0) <= peps or abs(v1) <= peps):
-                qn, vn = pl.step(np.array([q0, q1]), np.array([v0, v1]), np.array([n0, n1]), h)
-                q0, q1 = qn.tolist()
-                v0, v1 = vn.tolist()
-                continue
-            g0, g1 = _sgn(v0), _sgn(v1)
+                qa, net = np.array([q0, q1]), np.array([n0, n1])
+                cand = np.array([abs(v0) <= peps, abs(v1) <= peps])
+                va, stuck, sg = pl.stick_check(qa, np.array([v0, v1]), net, cand)
+                if stuck.any():
+                    qn, vn = pl._constrained(qa, va, net, h, stuck, sg)
+                    q0, q1 = qn.tolist()
+                    v0, v1 = vn.tolist()
+                    continue
+                v0, v1 = va.tolist()
+                g0, g1 = sg.tolist()
+            else:
+                g0, g1 = _sgn(v0), _sgn(v1)
             u0, u1 = n0 - fc0 * g0, n1 - fc1 * g1
             X[0], X[1], W[0], W[1], T[0], T[1] = q0, q1, v0, v1, u0 - fv0 * v0, u1 - fv1 * v1
             a0, a1 = aba(m, d, X, W, T).tolist()

@@ -1,0 +1,183 @@
+"""Campaigns over many plants on any ``concurrent.futures.Executor`` (processes or Dask).
+
+A campaign is a module-level (picklable) task function applied to a list of jobs. Robots
+travel as :class:`PlantSpec` values (URDF path, package dirs, tip and a perturbation), are
+rebuilt in the worker and cached per process. Every job carries its own child of
+``np.random.SeedSequence(seed).spawn(n)``, so results do not depend on the executor, the
+number of workers or the completion order; they are returned in job order.
+
+A user who outgrows one machine passes a Dask ``distributed.Client(...).get_executor()``
+unchanged.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import sys
+import time
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+
+import numpy as np
+
+from .checks import finite_scalar
+from .errors import InvalidInputError
+
+__all__ = ["PlantSpec", "Progress", "cached_robot", "run_campaign", "sample_mass_plants"]
+
+
+@dataclass(frozen=True)
+class PlantSpec:
+    """A picklable description of a (perturbed) robot.
+
+    Attributes:
+        urdf: URDF path. package_dirs: Package folders. tip: End-effector frame.
+        name: Robot name. mass_scale, damping, friction: ``(name, value)`` pairs passed
+            to :meth:`Robot.perturbed` (link mass factor, viscous [N·m·s/rad],
+            Coulomb [N·m]).
+    """
+
+    urdf: str
+    package_dirs: tuple[str, ...] = ()
+    tip: str | None = None
+    name: str | None = None
+    mass_scale: tuple[tuple[str, float], ...] = ()
+    damping: tuple[tuple[str, float], ...] = ()
+    friction: tuple[tuple[str, float], ...] = ()
+
+    @classmethod
+    def of(cls, robot, **perturbation: Mapping[str, float]) -> PlantSpec:
+        """The spec of ``robot`` with an optional perturbation (``mass_scale=…`` etc.)."""
+        pert = {
+            k: tuple(sorted((str(a), float(b)) for a, b in v.items()))
+            for k, v in perturbation.items()
+        }
+        return cls(
+            urdf=str(robot.urdf_path),
+            package_dirs=tuple(str(p) for p in robot.package_dirs),
+            tip=robot.tip,
+            name=robot.name,
+            **pert,
+        )
+
+    def nominal(self) -> PlantSpec:
+        """The same robot without perturbation."""
+        return PlantSpec(self.urdf, self.package_dirs, self.tip, self.name)
+
+    def build(self):
+        """The :class:`~rbctrl.model.Robot` (nominal cached per process, then perturbed)."""
+        robot = cached_robot(self.urdf, self.package_dirs, self.tip, self.name)
+        if not (self.mass_scale or self.damping or self.friction):
+            return robot
+        return robot.perturbed(
+            mass_scale=dict(self.mass_scale),
+            damping=dict(self.damping),
+            friction=dict(self.friction),
+        )
+
+
+@functools.lru_cache(maxsize=8)
+def cached_robot(urdf: str, package_dirs: tuple[str, ...], tip, name):
+    """Load a robot once per process."""
+    from .model import Robot
+
+    return Robot.from_urdf(urdf, package_dirs=list(package_dirs) or None, tip=tip, name=name)
+
+
+def sample_mass_plants(
+    robot, n: int, *, spread: float = 0.01, distribution: str = "normal", seed=0
+) -> tuple[list[PlantSpec], list[np.random.SeedSequence]]:
+    """``n`` plants with every massive link's mass scaled by an independent factor.
+
+    ``distribution="normal"``: s ~ N(1, spread²); ``"uniform"``: s ~ U(1 − spread,
+    1 + spread). Plant i draws from child i of ``SeedSequence(seed).spawn(n)``; the
+    children are returned too (to seed each plant's simulation noise).
+    """
+    if int(n) != n or n < 1:
+        raise InvalidInputError(f"n must be a positive integer, got {n!r}", value=n)
+    spread = finite_scalar(spread, "spread", low=0.0, high=0.5)
+    if distribution not in ("normal", "uniform"):
+        raise InvalidInputError(f"unknown distribution {distribution!r}", value=distribution)
+    root = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    children = root.spawn(int(n))
+    links = [lp.link for lp in robot.links]
+    specs = []
+    for child in children:
+        rng = np.random.default_rng(child.spawn(1)[0])
+        if distribution == "normal":
+            s = 1.0 + spread * rng.standard_normal(len(links))
+        else:
+            s = rng.uniform(1.0 - spread, 1.0 + spread, len(links))
+        specs.append(PlantSpec.of(robot, mass_scale=dict(zip(links, s.tolist()))))
+    return specs, children
+
+
+class Progress:
+    """A tiny progress printer on stderr (``enabled=False`` silences it)."""
+
+    def __init__(self, total: int, label: str = "campaign", *, enabled=True, stream=None):
+        self.total, self.label, self.enabled = int(total), label, bool(enabled)
+        self.stream = stream if stream is not None else sys.stderr
+        self.done, self._t0, self._last = 0, time.perf_counter(), -1.0
+
+    def update(self, k: int = 1) -> None:
+        """Count ``k`` finished jobs and redraw at most ten times a second."""
+        self.done += k
+        now = time.perf_counter()
+        if self.enabled and (now - self._last > 0.1 or self.done >= self.total):
+            self._last = now
+            pct = 100.0 * self.done / max(self.total, 1)
+            end = "\n" if self.done >= self.total else ""
+            self.stream.write(
+                f"\r{self.label}: {self.done}/{self.total} ({pct:3.0f} %) "
+                f"{now - self._t0:6.1f} s{end}"
+            )
+            self.stream.flush()
+
+
+def _run_chunk(task: Callable, jobs: Sequence) -> list:
+    return [task(job) for job in jobs]
+
+
+def run_campaign(
+    task: Callable,
+    jobs: Sequence,
+    *,
+    executor: Executor | None = None,
+    max_workers: int | None = None,
+    chunksize: int = 1,
+    progress: bool = True,
+    label: str = "campaign",
+) -> list:
+    """Apply the module-level function ``task`` to every job; results in job order.
+
+    Args:
+        task: Picklable function job → result.
+        jobs: Picklable job descriptions (each carrying its own seed).
+        executor: Any ``concurrent.futures.Executor`` (e.g. Dask's
+            ``client.get_executor()``). Default: a process pool on ``max_workers`` cores
+            (all local cores), created and shut down here.
+        chunksize: Jobs per submitted task (amortises scheduling of short jobs).
+        progress: Print a progress line on stderr.
+    """
+    jobs = list(jobs)
+    if int(chunksize) != chunksize or chunksize < 1:
+        raise InvalidInputError(f"chunksize must be a positive integer, got {chunksize!r}")
+    chunks = [jobs[i : i + chunksize] for i in range(0, len(jobs), int(chunksize))]
+    bar = Progress(len(jobs), label, enabled=progress)
+    own = executor is None
+    if own:
+        executor = ProcessPoolExecutor(max_workers=max_workers or os.cpu_count() or 1)
+    try:
+        futures = {executor.submit(_run_chunk, task, chunk): i for i, chunk in enumerate(chunks)}
+        out: list = [None] * len(chunks)
+        for fut in as_completed(futures):
+            i = futures[fut]
+            out[i] = fut.result()
+            bar.update(len(chunks[i]))
+    finally:
+        if own:
+            executor.shutdown(wait=True, cancel_futures=True)
+    return [r for chunk in out for r in chunk]
