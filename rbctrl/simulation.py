@@ -223,8 +223,11 @@ class _Plant:
 
 
 def _grid(duration, dt, substeps) -> tuple[int, float, int]:
-    T = finite_scalar(duration, "duration [s]", low=0.0, strict_low=True)
-    dt = finite_scalar(dt, "dt [s]", low=0.0, strict_low=True)
+    try:
+        T = finite_scalar(duration, "duration [s]", low=0.0, strict_low=True)
+        dt = finite_scalar(dt, "dt [s]", low=0.0, strict_low=True)
+    except InvalidInputError as exc:
+        raise SimulationError(exc.message, **exc.context) from exc
     if int(substeps) != substeps or substeps < 1:
         raise SimulationError(f"substeps must be a positive integer, got {substeps!r}")
     N = round(T / dt)

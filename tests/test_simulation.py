@@ -1,0 +1,149 @@
+"""Tests of rbctrl.simulation: ZOH + RK4 closed loop, stick-slip, noise, bad input."""
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from rbctrl.controller import PAPER_K, ComputedTorque, closed_loop_matrix, pd_gains
+from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
+from rbctrl.model import Robot
+from rbctrl.simulation import (
+    SensorNoise,
+    StepDisturbance,
+    _Plant,
+    benchmark_simulation,
+    simulate,
+)
+from rbctrl.trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
+
+
+@pytest.fixture(scope="module")
+def rr():
+    return Robot.from_name("rr_planar")
+
+
+@pytest.fixture(scope="module")
+def rr_smooth(rr):
+    """The RR arm without Coulomb friction (smooth dynamics)."""
+    return rr.perturbed(friction={"joint1": 0.0, "joint2": 0.0})
+
+
+@pytest.fixture(scope="module")
+def circle_traj(rr):
+    arm = planar_rr(rr)
+    return circle_trajectory(
+        rr, Circle(arm.origin + 0.3 * arm.axis1, arm.axis1, arm.axis2, 0.1, 2.0)
+    )
+
+
+@pytest.mark.parametrize("K", [pd_gains(2), PAPER_K])
+def test_perfect_model_follows_linear_error_dynamics(rr_smooth, K):
+    """With M̂ = M, ĥ = h the error obeys ë = −K_p e − K_d ė: x(t) = expm(A_cl t) x₀."""
+    q0, goal = np.zeros(2), np.array([np.pi / 60, np.pi / 36])
+    ctrl = ComputedTorque(rr_smooth, K)
+    res = simulate(
+        rr_smooth, ctrl, JointStep(q0, goal), duration=0.3, dt=1e-4, q0=q0, v0=np.zeros(2)
+    )
+    A = closed_loop_matrix(K)
+    x0 = np.concatenate([goal - q0, np.zeros(2)])
+    ref = np.array([scipy.linalg.expm(A * t) @ x0 for t in res.t[::50]])
+    err = np.max(np.abs(res.e[::50] - ref[:, :2]))
+    assert err < 2e-2 * np.max(np.abs(goal))
+
+
+def test_rk4_converges_with_fourth_order(rr_smooth, circle_traj):
+    """Halving the RK4 step at a fixed control period divides the error by about 16."""
+    ctrl = ComputedTorque(rr_smooth, pd_gains(2))
+    kw = dict(duration=0.4, dt=0.008, q0=[-0.5, 1.4], v0=[0.0, 0.0])
+    ref = simulate(rr_smooth, ctrl, circle_traj, substeps=128, **kw).q[-1]
+    e1 = np.abs(simulate(rr_smooth, ctrl, circle_traj, substeps=4, **kw).q[-1] - ref).max()
+    e2 = np.abs(simulate(rr_smooth, ctrl, circle_traj, substeps=8, **kw).q[-1] - ref).max()
+    assert 12 < e1 / e2 < 22
+
+
+def test_frictionless_passive_plant_conserves_energy(rr):
+    """Without friction or torque the RK4 plant conserves kinetic + potential energy."""
+    free = rr.perturbed(damping={"joint1": 0, "joint2": 0}, friction={"joint1": 0, "joint2": 0})
+    plant = _Plant(free, "stick_slip", 1e-4)
+    import pinocchio as pin
+
+    def energy(q, v):
+        return 0.5 * v @ free.mass_matrix(q) @ v + pin.computePotentialEnergy(
+            free.model, free.data, q
+        )
+
+    q, v = np.array([0.4, 0.3]), np.array([1.0, -2.0])
+    e0 = energy(q, v)
+    for _ in range(1000):
+        q, v = plant.step(q, v, np.zeros(2), 1e-3)
+    assert abs(energy(q, v) - e0) < 1e-6 * abs(e0) + 1e-9
+
+
+@pytest.mark.parametrize("fast", [True, False])
+def test_stick_slip_holds_below_and_moves_above_coulomb(rr, fast):
+    """At rest a torque below F_c leaves the arm at rest; above F_c it moves."""
+    ctrl = ComputedTorque(rr, np.zeros((2, 4)))  # τ = g(q): gravity compensation only
+    q0 = np.array([0.3, -0.4])
+    kw = dict(duration=0.3, dt=1e-3, q0=q0, v0=np.zeros(2), fast=fast)
+    below = simulate(rr, ctrl, Hold(q0), disturbance=0.9 * rr.coulomb, **kw)
+    assert np.all(below.q == q0) and np.all(below.v == 0)
+    above = simulate(rr, ctrl, Hold(q0), disturbance=1.1 * rr.coulomb, **kw)
+    assert np.all(np.abs(above.q[-1] - q0) > 1e-3)
+    sign_model = simulate(rr, ctrl, Hold(q0), disturbance=0.9 * rr.coulomb, friction="sign", **kw)
+    assert np.any(np.abs(sign_model.q[-1] - q0) > 1e-4)
+
+
+def test_scalar_loop_equals_generic_loop(rr, circle_traj):
+    """The unrolled two-joint loop reproduces the numpy reference loop."""
+    ctrl = ComputedTorque(rr, PAPER_K)
+    kw = dict(duration=0.5, noise=SensorNoise(), seed=3, disturbance=StepDisturbance([1, 1]))
+    a = simulate(rr, ctrl, circle_traj, fast=True, **kw)
+    b = simulate(rr, ctrl, circle_traj, fast=False, **kw)
+    assert np.allclose(a.q, b.q, atol=1e-9) and np.allclose(a.tau, b.tau, atol=1e-6)
+
+
+def test_same_seed_same_numbers(rr, circle_traj):
+    """The same seed reproduces a noisy run bit for bit; another seed changes it."""
+    ctrl = ComputedTorque(rr, pd_gains(2))
+    run = lambda s: simulate(rr, ctrl, circle_traj, duration=0.2, noise=SensorNoise(), seed=s)
+    assert np.array_equal(run(1).q, run(1).q)
+    assert not np.array_equal(run(1).q, run(2).q)
+
+
+def test_diverging_run_raises_with_time(rr):
+    """An unstable gain stops the run with DivergenceError carrying the time."""
+    ctrl = ComputedTorque(rr, -pd_gains(2, omega_n=10.0))
+    with pytest.raises(DivergenceError) as info:
+        simulate(rr, ctrl, Hold([0.0, 0.0]), duration=10.0, q0=[0.01, 0.01], v0=[0.0, 0.0])
+    assert 0 < info.value.time < 10.0 and info.value.state.shape == (4,)
+
+
+def test_bad_requests_are_refused(rr):
+    """dt ≤ 0, a period not dividing the horizon, oversized runs and NaN references fail."""
+    ctrl = ComputedTorque(rr, pd_gains(2))
+    hold = Hold([0.0, 0.0])
+    for kw in (
+        dict(duration=1.0, dt=0.0),
+        dict(duration=1.0, dt=-1e-3),
+        dict(duration=1.0, dt=3e-3),
+        dict(duration=1e9, dt=1e-3),
+        dict(duration=1.0, substeps=0),
+    ):
+        with pytest.raises(SimulationError):
+            simulate(rr, ctrl, hold, **kw)
+
+    class Bad:
+        def sample(self, t):
+            q = np.full((len(t), 2), np.nan)
+            return q, q, q
+
+    with pytest.raises(InvalidInputError):
+        simulate(rr, ctrl, Bad(), duration=0.1)
+    with pytest.raises(InvalidInputError):
+        simulate(rr, ctrl, hold, duration=0.1, disturbance=[np.nan, 0.0])
+
+
+def test_benchmark_reports_ratios():
+    """benchmark_simulation reports a positive realtime factor and floor ratio ≥ 1."""
+    out = benchmark_simulation(duration=0.2, repeats=1)
+    assert out["sim_rr_realtime_factor"] > 0 and out["pinocchio_floor_ratio"] >= 1.0
