@@ -19,50 +19,43 @@ mesh files confined to the robot's package                   :class:`UnsafePathE
 (missing mesh file: :class:`UrdfFileError`)
 =========================================================  ================================
 
-Inertia. For a given ``<inertial>`` with mass :math:`m > 0` the rotational inertia
-:math:`J` (about the COM) must be physically realisable by a mass density: :math:`J` is
-positive semi-definite and its principal moments satisfy the triangle inequality
-:math:`\\lambda_i + \\lambda_j \\ge \\lambda_k`, equivalently
-:math:`\\Sigma = \\tfrac12 \\operatorname{tr}(J) I - J \\succeq 0` (Wensing, Kim & Slotine
-(2017), "Linear matrix inequalities for physically consistent inertial parameter
-identification"). Both tests allow a violation of :data:`INERTIA_RTOL` ·
-:math:`\\operatorname{tr}(J)`, which absorbs the rounding of URDF decimals printed with
-6-7 significant digits. Measured margins (smallest :math:`\\min_k(\\lambda_i+\\lambda_j-
-\\lambda_k)/\\operatorname{tr}J`): panda ``panda_link2`` 2.8e-5, ur5 6.6e-3, z1 1.3e-2,
-kinova 3.6e-2, so100 3.7e-2, xarm7 6.8e-2, so no required arm comes near the tolerance.
-A point mass (:math:`J = 0`) is valid. ``mass = 0`` with :math:`J = 0` is the xacro idiom
-for "no inertia" (ur5 ``tool0``, panda ``panda_link8``) and is accepted like a missing
-``<inertial>``; ``mass = 0`` with :math:`J \\ne 0` is refused.
+This module reads the file and its meshes through :mod:`rbctrl.urdf_paths`, parses the
+XML and walks the elements; :mod:`rbctrl.urdf_tree` checks joint types and the kinematic
+tree; :mod:`rbctrl.urdf_values` checks every number, including the physical
+realisability of inertias (Wensing, Kim & Slotine (2017)). The result is a
+:class:`~rbctrl.urdf_report.UrdfReport`.
 """
 
 from __future__ import annotations
 
 import hashlib
-import math
 import os
-import re
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import defusedxml
 import defusedxml.ElementTree as DET
-import numpy as np
 
-from rbctrl.errors import (
-    UrdfFileError,
-    UrdfJointTypeError,
-    UrdfStructureError,
-    UrdfValueError,
-    UrdfXmlError,
-)
+from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
 from rbctrl.urdf_paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
     package_name,
     read_untrusted_file,
     resolve_mesh_path,
+)
+from rbctrl.urdf_report import JointInfo, LinkInfo, UrdfReport
+from rbctrl.urdf_tree import check_joint_type, check_mimics, check_tree
+from rbctrl.urdf_values import (
+    INERTIA_RTOL,
+    check_axis,
+    check_inertia,
+    dynamics_values,
+    limit_values,
+    number_attr,
+    require_nonneg,
+    vector_attr,
 )
 
 __all__ = [
@@ -82,128 +75,8 @@ MAX_JOINTS = 256
 #: XML nesting and size caps; example-robot-data peaks at depth 7 and 3851 elements.
 MAX_XML_DEPTH = 32
 MAX_XML_ELEMENTS = 100_000
-#: Relative tolerance on the PSD and triangle tests of the inertia, times tr(J).
-INERTIA_RTOL = 1e-6
-#: Joint axes with a Euclidean norm below this are "zero" [-].
-AXIS_MIN_NORM = 1e-12
-
-_FLOAT = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
-_NONFINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
 _INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 _SHAPES = {"box": (), "cylinder": ("radius", "length"), "sphere": ("radius",), "mesh": ()}
-
-
-_ALLOWED_TYPES = ("revolute", "prismatic", "continuous", "fixed")
-
-
-@dataclass(frozen=True)
-class JointInfo:
-    """One ``<joint>`` as Pinocchio will read it.
-
-    Attributes:
-        name, type, parent, child: names; ``type`` is one of revolute, prismatic,
-            continuous, fixed.
-        origin_xyz [m], origin_rpy [rad]: pose of the child frame in the parent frame.
-        axis: axis as written (not normalised), default (1, 0, 0) [-].
-        lower, upper: position limits [rad] or [m] for revolute / prismatic joints (a
-            missing bound defaults to 0 as in urdfdom); None for continuous and fixed
-            joints and when the ``<limit>`` gives neither bound.
-        effort [N·m] or [N], velocity [rad/s] or [m/s]: from ``<limit>``, None if absent.
-        damping [N·m·s/rad] or [N·s/m], friction [N·m] or [N]: ``<dynamics>``, default 0.
-        mimic: name of the joint this one mimics, or None.
-    """
-
-    name: str
-    type: str
-    parent: str
-    child: str
-    origin_xyz: tuple[float, float, float]
-    origin_rpy: tuple[float, float, float]
-    axis: tuple[float, float, float]
-    lower: float | None
-    upper: float | None
-    effort: float | None
-    velocity: float | None
-    damping: float
-    friction: float
-    mimic: str | None
-
-
-@dataclass(frozen=True)
-class LinkInfo:
-    """One ``<link>``.
-
-    Attributes:
-        name: link name.
-        mass: [kg], None without ``<inertial>``.
-        com [m], com_rpy [rad]: pose of the inertial frame in the link frame, or None.
-        inertia: (ixx, ixy, ixz, iyy, iyz, izz) about the COM in the inertial frame
-            [kg·m²], or None.
-        has_visual, has_collision: whether ``<visual>`` / ``<collision>`` elements exist.
-        mesh_files: resolved, confined real paths of the visual and collision meshes,
-            without duplicates, in document order.
-    """
-
-    name: str
-    mass: float | None
-    com: tuple[float, float, float] | None
-    com_rpy: tuple[float, float, float] | None
-    inertia: tuple[float, float, float, float, float, float] | None
-    has_visual: bool
-    has_collision: bool
-    mesh_files: tuple[Path, ...]
-
-
-@dataclass(frozen=True)
-class UrdfReport:
-    """What :func:`validate_urdf` found; joints and links in document order.
-
-    Attributes:
-        path: real path of the URDF file.
-        name: robot name.
-        root_link: the one link without a parent.
-        joints, links: :class:`JointInfo` and :class:`LinkInfo` records.
-        package_dirs: package dirs used to resolve ``package://`` meshes (real paths).
-        sha256: hex SHA-256 of the validated bytes, to tie results to this exact file.
-    """
-
-    path: Path
-    name: str
-    root_link: str
-    joints: tuple[JointInfo, ...]
-    links: tuple[LinkInfo, ...]
-    package_dirs: tuple[Path, ...]
-    sha256: str
-
-    @property
-    def movable_joints(self) -> tuple[JointInfo, ...]:
-        """Non-fixed joints, in document order."""
-        return tuple(j for j in self.joints if j.type != "fixed")
-
-    @property
-    def mesh_files(self) -> tuple[Path, ...]:
-        """Every resolved mesh file once, in document order."""
-        return tuple(dict.fromkeys(f for link in self.links for f in link.mesh_files))
-
-    def joint(self, name: str) -> JointInfo:
-        """The joint called ``name`` (KeyError if absent)."""
-        return {j.name: j for j in self.joints}[name]
-
-    def link(self, name: str) -> LinkInfo:
-        """The link called ``name`` (KeyError if absent)."""
-        return {lk.name: lk for lk in self.links}[name]
-
-    def to_dict(self) -> dict:
-        """JSON-serialisable dict (paths as strings)."""
-
-        def plain(obj):
-            if isinstance(obj, dict):
-                return {k: plain(v) for k, v in obj.items()}
-            if isinstance(obj, (list, tuple)):
-                return [plain(v) for v in obj]
-            return str(obj) if isinstance(obj, Path) else obj
-
-        return plain(asdict(self))
 
 
 def validate_urdf(
@@ -240,20 +113,13 @@ def validate_urdf(
             value=len(joint_elems),
         )
     link_names = [_name(e, "link") for e in link_elems]
-    kinds = [_check_joint_type(e.get("type"), _name(e, "joint")) for e in joint_elems]
+    kinds = [check_joint_type(e.get("type"), _name(e, "joint")) for e in joint_elems]
     edges = [
         (_name(e, "joint"), _link_ref(e, "parent"), _link_ref(e, "child")) for e in joint_elems
     ]
-    root_link = _check_tree(link_names, edges)
+    root_link = check_tree(link_names, edges)
     joints = tuple(_joint(e, k, p, c) for e, k, (_, p, c) in zip(joint_elems, kinds, edges))
-    movable = {j.name for j in joints if j.type != "fixed"}
-    for j in joints:
-        if j.mimic is not None and j.mimic not in movable:
-            raise UrdfStructureError(
-                f"joint {j.name!r}: <mimic joint={j.mimic!r}> names no movable joint",
-                element=f"joint '{j.name}'",
-                value=j.mimic,
-            )
+    check_mimics(joints)
     for mat in root.findall("material"):
         _material(mat, "robot")
     urdf_dir = urdf_path.parent
@@ -321,94 +187,34 @@ def _one(elem: ET.Element, tag: str, where: str, required: bool = False) -> ET.E
     return found[0] if found else None
 
 
-def _number(text: str, where: str, attr: str) -> float:
-    s = text.strip()
-    if _NONFINITE.fullmatch(s):
-        raise UrdfValueError(f"{where}: {attr}={text!r} is not finite", element=where, value=s)
-    if not _FLOAT.fullmatch(s):
-        raise UrdfValueError(f"{where}: {attr}={text!r} is not a number", element=where, value=s)
-    value = float(s)
-    if not math.isfinite(value):
-        raise UrdfValueError(f"{where}: {attr}={text!r} overflows", element=where, value=s)
-    return value
-
-
-def _attr(elem: ET.Element | None, attr: str, where: str, default: float | None = None):
-    """Finite float of ``elem[attr]``; ``default`` if absent (absent and no default raises)."""
-    text = None if elem is None else elem.get(attr)
-    if text is None:
-        if default is None and elem is not None:
-            raise UrdfValueError(f"{where}: missing attribute {attr!r}", element=where)
-        return default
-    return _number(text, where, attr)
-
-
-def _vector(elem: ET.Element | None, attr: str, where: str, n: int = 3, default=None) -> tuple:
-    text = None if elem is None else elem.get(attr)
-    if text is None:
-        if default is None:
-            raise UrdfValueError(f"{where}: missing attribute {attr!r}", element=where)
-        return tuple(default)
-    parts = text.split()
-    if len(parts) != n:
-        raise UrdfValueError(
-            f"{where}: {attr}={text!r} must have {n} numbers", element=where, value=text
-        )
-    return tuple(_number(p, where, attr) for p in parts)
-
-
 def _origin(elem: ET.Element, where: str) -> tuple[tuple, tuple]:
     origin = _one(elem, "origin", where)
     zero = (0.0, 0.0, 0.0)
     return (
-        _vector(origin, "xyz", f"{where} <origin>", default=zero),
-        _vector(origin, "rpy", f"{where} <origin>", default=zero),
+        vector_attr(origin, "xyz", f"{where} <origin>", default=zero),
+        vector_attr(origin, "rpy", f"{where} <origin>", default=zero),
     )
-
-
-def _nonneg(value: float | None, where: str, attr: str) -> None:
-    if value is not None and value < 0:
-        raise UrdfValueError(f"{where}: {attr}={value} must be >= 0", element=where, value=value)
 
 
 def _joint(elem: ET.Element, kind: str, parent: str, child: str) -> JointInfo:
     name = elem.get("name")
     where = f"joint '{name}'"
     xyz, rpy = _origin(elem, where)
-    axis = _vector(_one(elem, "axis", where), "xyz", f"{where} <axis>", default=(1.0, 0.0, 0.0))
-    if kind != "fixed" and math.hypot(*axis) < AXIS_MIN_NORM:
-        raise UrdfValueError(f"{where}: axis {axis} is zero", element=where, value=axis)
+    axis = vector_attr(_one(elem, "axis", where), "xyz", f"{where} <axis>", default=(1.0, 0.0, 0.0))
+    check_axis(axis, kind, where)
     limit = _one(elem, "limit", where, required=kind in ("revolute", "prismatic"))
-    lwhere = f"{where} <limit>"
-    lower, upper = _attr(limit, "lower", lwhere, math.nan), _attr(limit, "upper", lwhere, math.nan)
-    effort, velocity = _attr(limit, "effort", lwhere), _attr(limit, "velocity", lwhere)
-    _nonneg(effort, lwhere, "effort")
-    _nonneg(velocity, lwhere, "velocity")
-    if kind in ("revolute", "prismatic") and not (math.isnan(lower) and math.isnan(upper)):
-        # urdfdom defaults a missing bound to 0
-        lower, upper = np.nan_to_num([lower, upper]).tolist()
-        if not lower < upper:
-            raise UrdfValueError(
-                f"{lwhere}: lower={lower} must be < upper={upper}",
-                element=lwhere,
-                value=(lower, upper),
-            )
-    else:
-        lower = upper = None
-    dyn, dwhere = _one(elem, "dynamics", where), f"{where} <dynamics>"
-    damping, friction = _attr(dyn, "damping", dwhere, 0.0), _attr(dyn, "friction", dwhere, 0.0)
-    _nonneg(damping, dwhere, "damping")
-    _nonneg(friction, dwhere, "friction")
+    lower, upper, effort, velocity = limit_values(limit, kind, where)
+    damping, friction = dynamics_values(_one(elem, "dynamics", where), where)
     safety = _one(elem, "safety_controller", where)
     for key in ("soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"):
-        _attr(safety, key, f"{where} <safety_controller>", 0.0)
+        number_attr(safety, key, f"{where} <safety_controller>", 0.0)
     calib = _one(elem, "calibration", where)
     for key in ("rising", "falling"):
-        _attr(calib, key, f"{where} <calibration>", 0.0)
+        number_attr(calib, key, f"{where} <calibration>", 0.0)
     mimic = _one(elem, "mimic", where)
     if mimic is not None:
         for key in ("multiplier", "offset"):
-            _attr(mimic, key, f"{where} <mimic>", 0.0)
+            number_attr(mimic, key, f"{where} <mimic>", 0.0)
         if not mimic.get("joint"):
             raise UrdfStructureError(f"{where}: <mimic> has no joint attribute", element=where)
     return JointInfo(
@@ -424,10 +230,12 @@ def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> 
     if inertial is not None:
         iwhere = f"{where} <inertial>"
         com, rpy = _origin(inertial, iwhere)
-        mass = _attr(_one(inertial, "mass", iwhere, required=True), "value", f"{iwhere} <mass>")
+        mass = number_attr(
+            _one(inertial, "mass", iwhere, required=True), "value", f"{iwhere} <mass>"
+        )
         inertia_elem = _one(inertial, "inertia", iwhere, required=True)
-        inertia = tuple(_attr(inertia_elem, k, f"{iwhere} <inertia>") for k in _INERTIA_KEYS)
-        _check_inertia(iwhere, mass, inertia)
+        inertia = tuple(number_attr(inertia_elem, k, f"{iwhere} <inertia>") for k in _INERTIA_KEYS)
+        check_inertia(iwhere, mass, inertia)
     for tag in ("visual", "collision"):
         for shape in elem.findall(tag):
             _geometry(shape, f"{where} <{tag}>")
@@ -441,34 +249,6 @@ def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> 
     )  # fmt: skip
 
 
-def _check_inertia(where: str, mass: float, six: tuple) -> None:
-    """Mass > 0 and J PSD with the triangle inequality (module doc), or m = 0 with J = 0."""
-    if mass <= 0 and not (mass == 0 and not any(six)):
-        raise UrdfValueError(
-            f"{where}: mass={mass} [kg] must be > 0 (or 0 with zero inertia)",
-            element=where,
-            value=mass,
-        )
-    ixx, ixy, ixz, iyy, iyz, izz = six
-    J = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    lam = np.linalg.eigvalsh(J)
-    trace = float(lam.sum())
-    tol = INERTIA_RTOL * abs(trace)
-    if lam[0] < -tol:
-        raise UrdfValueError(
-            f"{where}: inertia is not positive semi-definite, eigenvalues {lam.tolist()} [kg·m²]",
-            element=where,
-            value=six,
-        )
-    if 0.5 * trace - lam[2] < -tol:  # Σ = tr(J)/2·I − J ⪰ 0
-        raise UrdfValueError(
-            f"{where}: principal moments {lam.tolist()} [kg·m²] violate the triangle "
-            f"inequality λ1 + λ2 >= λ3",
-            element=where,
-            value=six,
-        )
-
-
 def _geometry(shape: ET.Element, where: str) -> None:
     _origin(shape, where)
     geom = _one(shape, "geometry", where, required=True)
@@ -480,19 +260,19 @@ def _geometry(shape: ET.Element, where: str) -> None:
             value=[k.tag for k in kids],
         )
     kid, gwhere = kids[0], f"{where} <{kids[0].tag}>"
-    sizes = list(_vector(kid, "size", gwhere)) if kid.tag == "box" else []
-    sizes += [_attr(kid, key, gwhere) for key in _SHAPES[kid.tag]]
+    sizes = list(vector_attr(kid, "size", gwhere)) if kid.tag == "box" else []
+    sizes += [number_attr(kid, key, gwhere) for key in _SHAPES[kid.tag]]
     for value in sizes:
-        _nonneg(value, gwhere, "size")
+        require_nonneg(value, gwhere, "size")
     if kid.tag == "mesh":
         if not kid.get("filename"):
             raise UrdfValueError(f"{gwhere}: missing attribute 'filename'", element=gwhere)
-        _vector(kid, "scale", gwhere, default=(1.0, 1.0, 1.0))
+        vector_attr(kid, "scale", gwhere, default=(1.0, 1.0, 1.0))
 
 
 def _material(mat: ET.Element, where: str) -> None:
     for color in mat.findall("color"):
-        _vector(color, "rgba", f"{where} <material '{mat.get('name')}'>", n=4)
+        vector_attr(color, "rgba", f"{where} <material '{mat.get('name')}'>", n=4)
 
 
 def _mesh_elems(link: ET.Element) -> list[ET.Element]:
@@ -504,71 +284,3 @@ def _package_dir(path: str | os.PathLike[str]) -> Path:
     if not real.is_dir():
         raise UrdfFileError(f"package dir {os.fspath(path)!r} is not a directory", element=path)
     return real
-
-
-def _check_joint_type(kind: str | None, name: str) -> str:
-    if kind not in _ALLOWED_TYPES:
-        why = " (floating-base and planar joints are not supported)" if kind in (
-            "floating", "planar") else ""  # fmt: skip
-        raise UrdfJointTypeError(
-            f"joint {name!r}: type {kind!r} is not one of {list(_ALLOWED_TYPES)}{why}",
-            element=f"joint '{name}'",
-            value=kind,
-        )
-    return kind
-
-
-def _check_tree(links: Sequence[str], edges: Sequence[tuple[str, str, str]]) -> str:
-    """Unique names, known links, one parent per link, one root, no cycle; returns the root."""
-    for what, names in (("link", links), ("joint", [e[0] for e in edges])):
-        seen: set[str] = set()
-        for n in names:
-            if n in seen:
-                raise UrdfStructureError(
-                    f"duplicate {what} name {n!r}", element=f"{what} '{n}'", value=n
-                )
-            seen.add(n)
-    known, parent_of = set(links), {}
-    for joint, parent, child in edges:
-        where = f"joint '{joint}'"
-        for role, link in (("parent", parent), ("child", child)):
-            if link not in known:
-                raise UrdfStructureError(
-                    f"{where}: {role} link {link!r} does not exist", element=where, value=link
-                )
-        if child in parent_of:
-            raise UrdfStructureError(
-                f"link {child!r} has two parents: joint {parent_of[child][0]!r} and {joint!r}",
-                element=where,
-                value=child,
-            )
-        parent_of[child] = (joint, parent)
-    roots = [n for n in links if n not in parent_of]
-    if len(roots) != 1:
-        raise UrdfStructureError(
-            f"expected exactly one root link (a link without parent), found {roots}"
-            + (" (the links form a cycle)" if not roots else ""),
-            element="robot",
-            value=roots,
-        )
-    children: dict[str, list[str]] = {}
-    for _, parent, child in edges:
-        children.setdefault(parent, []).append(child)
-    reached, stack = {roots[0]}, [roots[0]]
-    while stack:  # iterative: deep chains must not hit the recursion limit
-        for child in children.get(stack.pop(), ()):
-            reached.add(child)
-            stack.append(child)
-    if len(reached) != len(links):
-        start = next(n for n in links if n not in reached)
-        cycle, link = [start], parent_of[start][1]
-        while link != start and link not in cycle:
-            cycle.append(link)
-            link = parent_of[link][1]
-        cycle = cycle[cycle.index(link) :]
-        raise UrdfStructureError(
-            f"links {cycle} form a cycle not connected to root {roots[0]!r}",
-            element=f"link '{start}'",
-            value=cycle,
-        )
-    return roots[0]
