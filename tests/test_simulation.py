@@ -105,7 +105,10 @@ def test_scalar_loop_equals_generic_loop(rr, circle_traj):
 def test_same_seed_same_numbers(rr, circle_traj):
     """The same seed reproduces a noisy run bit for bit; another seed changes it."""
     ctrl = ComputedTorque(rr, pd_gains(2))
-    run = lambda s: simulate(rr, ctrl, circle_traj, duration=0.2, noise=SensorNoise(), seed=s)
+
+    def run(s):
+        return simulate(rr, ctrl, circle_traj, duration=0.2, noise=SensorNoise(), seed=s)
+
     assert np.array_equal(run(1).q, run(1).q)
     assert not np.array_equal(run(1).q, run(2).q)
 

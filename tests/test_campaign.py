@@ -1,0 +1,70 @@
+"""Tests of rbctrl.campaign: seeding, executors (threads, Dask) and the progress line."""
+
+import io
+import pickle
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from rbctrl.campaign import PlantSpec, Progress, run_campaign, sample_mass_plants
+from rbctrl.controller import PAPER_K, pd_gains
+from rbctrl.experiments import run_monte_carlo
+from rbctrl.model import Robot
+
+
+@pytest.fixture(scope="module")
+def rr():
+    return Robot.from_name("rr_planar")
+
+
+def _square(x):
+    return x * x
+
+
+def test_plants_are_seeded_per_plant(rr):
+    """Plant i is the same whatever the number of plants drawn after it."""
+    a, _ = sample_mass_plants(rr, 3, seed=7)
+    b, _ = sample_mass_plants(rr, 6, seed=7)
+    assert a == b[:3] and a != sample_mass_plants(rr, 3, seed=8)[0]
+    s = np.array([[v for _, v in p.mass_scale] for p in b])
+    assert np.all(np.abs(s - 1) < 0.06)
+
+
+def test_plant_spec_pickles_and_builds(rr):
+    """A PlantSpec survives pickling and rebuilds the perturbed masses."""
+    spec = pickle.loads(pickle.dumps(PlantSpec.of(rr, mass_scale={"link2": 1.5})))
+    assert spec.build().link_masses["link2"] == pytest.approx(1.5 * rr.link_masses["link2"])
+    assert spec.nominal().build().link_masses == rr.link_masses
+
+
+def test_results_are_in_job_order():
+    """Results come back in job order on a thread pool with chunks."""
+    with ThreadPoolExecutor(2) as ex:
+        out = run_campaign(_square, range(10), executor=ex, chunksize=3, progress=False)
+    assert out == [x * x for x in range(10)]
+
+
+def test_progress_can_be_silenced():
+    """A silenced progress printer writes nothing; an enabled one reports the count."""
+    quiet, loud = io.StringIO(), io.StringIO()
+    Progress(2, enabled=False, stream=quiet).update(2)
+    Progress(2, label="mc", stream=loud).update(2)
+    assert quiet.getvalue() == "" and "mc: 2/2" in loud.getvalue()
+
+
+def test_monte_carlo_on_dask_equals_serial(rr):
+    """A Monte Carlo campaign on a local Dask cluster equals a one-thread run exactly."""
+    distributed = pytest.importorskip("distributed")
+    gains = {"hinf": PAPER_K, "pd": pd_gains(2)}
+    kw = dict(n_plants=3, seed=5, duration=0.2, keep_every=5)
+    with ThreadPoolExecutor(1) as ex:
+        serial = run_monte_carlo(rr, gains, executor=ex, **kw)
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None
+    ) as cluster:
+        with distributed.Client(cluster) as client:
+            dask = run_monte_carlo(rr, gains, executor=client.get_executor(), **kw)
+    for name in gains:
+        assert np.array_equal(serial.q[name], dask.q[name])
+    assert serial.masses == dask.masses
