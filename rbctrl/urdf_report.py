@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from rbctrl.io import to_jsonable
+
 __all__ = ["JointInfo", "LinkInfo", "UrdfReport"]
 
 
@@ -112,13 +114,5 @@ class UrdfReport:
         return {lk.name: lk for lk in self.links}[name]
 
     def to_dict(self) -> dict:
-        """JSON-serialisable dict (paths as strings)."""
-
-        def plain(obj):
-            if isinstance(obj, dict):
-                return {k: plain(v) for k, v in obj.items()}
-            if isinstance(obj, (list, tuple)):
-                return [plain(v) for v in obj]
-            return str(obj) if isinstance(obj, Path) else obj
-
-        return plain(asdict(self))
+        """JSON-serialisable dict (paths as strings, tuples as lists)."""
+        return to_jsonable(asdict(self))
