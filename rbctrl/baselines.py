@@ -1,0 +1,60 @@
+"""Baseline gains of Section 6.1 of the paper and their γ on a polytope.
+
+Sign convention: u = −Kx with x = [e; ė].
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from rbctrl.errors import InvalidInputError
+from rbctrl.polytope import Vertex
+from rbctrl.verification import closed_loop, hinf_norm
+
+__all__ = ["PAPER_K", "closed_loop_gamma", "pd_gain"]
+
+#: The paper's robust gain, Eq. (39), for the RR arm (n = 2).
+PAPER_K = np.array(
+    [
+        [115.9557, -60.8995, 46.6925, -25.0189],
+        [54.4661, 275.7196, 22.9276, 111.5929],
+    ]
+)
+PAPER_K.setflags(write=False)
+
+
+def pd_gain(n: int, omega_n: float = 1.8, zeta: float = 1.0) -> np.ndarray:
+    """PD computed-torque gain K = [k_p I, k_d I] with k_p = ω_n², k_d = 2ζω_n (Section 6.1).
+
+    Args:
+        n: Number of joints.
+        omega_n: Natural frequency ω_n [rad/s] (paper: 1.8 → k_p = 3.24, k_d = 3.60).
+        zeta: Damping ratio ζ (paper: 1).
+    """
+    if n < 1 or not np.isfinite(omega_n) or omega_n <= 0 or not np.isfinite(zeta) or zeta <= 0:
+        raise InvalidInputError(
+            f"need n >= 1, omega_n > 0, zeta > 0; got n={n}, omega_n={omega_n}, zeta={zeta}",
+            value=(n, omega_n, zeta),
+        )
+    eye = np.eye(n)
+    return np.hstack([omega_n**2 * eye, 2.0 * zeta * omega_n * eye])
+
+
+def closed_loop_gamma(K, vertices: Sequence[Vertex], weights) -> float:
+    """Max over vertices of the independent H∞ norm from w to z (inf if one is unstable).
+
+    Args:
+        K: Gain, shape (n, 2n).
+        vertices: Polytope vertices.
+        weights: Object with ``matrices(n) -> (C, D)``, e.g. :class:`rbctrl.synthesis.Weights`.
+    """
+    K = np.asarray(K, dtype=float)
+    vs = list(vertices)
+    if not vs or K.shape != (vs[0].n, 2 * vs[0].n):
+        raise InvalidInputError(
+            f"K must have shape (n, 2n) matching the vertices, got {K.shape}", value=K.shape
+        )
+    C, D = weights.matrices(vs[0].n)
+    return max(hinf_norm(*closed_loop(v, K, C, D)) for v in vs)
