@@ -1,0 +1,158 @@
+"""Tests of rbctrl.synthesis: Eq. (35) with pole regions, verified independently."""
+
+import itertools
+import json
+
+import control
+import numpy as np
+import pytest
+
+from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
+from rbctrl.polytope import error_model
+from rbctrl.regions import PoleRegion, in_region
+from rbctrl.synthesis import (
+    GainBlowupWarning,
+    Weights,
+    benchmark_lmi,
+    synthesize,
+    synthetic_vertices,
+)
+from rbctrl.verification import check_samples
+
+M1, M2, L1, L2 = 0.2504, 0.2498, 0.25, 0.25
+PAPER_VERTICES = [
+    error_model(np.array([[1.0006, 0], [0.0016, 1.0003]]), np.diag([64.0, 320.0])),  # Eq. (37)
+    error_model(np.array([[0.9994, 0], [-0.0016, 0.9997]]), np.array([[32.0, -128], [-128, 64]])),
+]
+
+
+def rr_mass(theta2, m1=M1, m2=M2):
+    """Inertia matrix of the paper's RR arm with point masses at the link tips."""
+    c = np.cos(theta2)
+    m11 = m1 * L1**2 + m2 * (L1**2 + L2**2 + 2 * L1 * L2 * c)
+    m12 = m2 * (L2**2 + L1 * L2 * c)
+    return np.array([[m11, m12], [m12, m2 * L2**2]])
+
+
+@pytest.fixture(scope="module")
+def rr_box():
+    """2^6 box over φ11, φ12 = φ21, φ22 (closed form, θ2 ∈ [0, π], +1 %) and η11, η21, η22 ± 2e-3."""
+    phis = np.array([np.linalg.inv(rr_mass(t)) for t in np.linspace(0, np.pi, 721)])
+    lo, hi = phis.min(axis=0), phis.max(axis=0)
+    pad = 0.01 * (hi - lo)
+    lo, hi = lo - pad, hi + pad
+    vs = []
+    for p11, p12, p22, e11, e21, e22 in itertools.product(
+        (lo[0, 0], hi[0, 0]),
+        (lo[0, 1], hi[0, 1]),
+        (lo[1, 1], hi[1, 1]),
+        (1 - 2e-3, 1 + 2e-3),
+        (-2e-3, 2e-3),
+        (1 - 2e-3, 1 + 2e-3),
+    ):
+        vs.append(error_model(np.array([[e11, 0], [e21, e22]]), np.array([[p11, p12], [p12, p22]])))
+    return vs
+
+
+@pytest.fixture(scope="module")
+def rr_design(rr_box):
+    """The default robust design on the RR box."""
+    return synthesize(rr_box)
+
+
+def test_lmi_gamma_matches_hinfsyn():
+    """On one vertex without a region the LMI γ equals hinfsyn's (SB10AD) with y = x + 1e-4 v."""
+    v = PAPER_VERTICES[0]
+    w = Weights()
+    res = synthesize([v], region=None, weights=w)
+    C1, D12 = w.matrices(2)
+    B = np.hstack([v.B1, np.zeros((4, 4)), v.B])
+    C = np.vstack([C1, np.eye(4)])
+    D = np.zeros((C.shape[0], B.shape[1]))
+    D[:6, 6:] = D12
+    D[6:, 2:6] = 1e-4 * np.eye(4)
+    _, _, gam, _ = control.hinfsyn(control.ss(v.A, B, C, D), 4, 2)
+    assert res.status == "optimal"
+    assert res.gamma == pytest.approx(gam, rel=1e-4)
+
+
+def test_rr_default_design_is_finite_and_certified(rr_design):
+    """The default RR design has max|K| ≤ 1e4, every vertex in the region and norm ≤ γ(1+1e-4)."""
+    r = rr_design
+    assert r.status == "optimal" and np.abs(r.K).max() <= 1e4
+    assert all(in_region(p, r.region) for p in r.poles)
+    assert r.hinf_norms.max() <= r.gamma * (1 + 1e-4)
+    assert r.lmi_margin <= 1e-7
+    json.dumps(r.to_dict())
+
+
+def test_rr_fresh_samples(rr_design):
+    """Fresh RR plants (random θ2, masses perturbed by their σ) are all stable, ≥ 99 % within γ."""
+    rng = np.random.default_rng(7)
+    th = rng.uniform(0, np.pi, 200)
+    m1 = M1 * (1 + 0.000653 * rng.standard_normal(200))
+    m2 = M2 * (1 + 0.000291 * rng.standard_normal(200))
+    Ms = np.array([rr_mass(t, a, b) for t, a, b in zip(th, m1, m2)])
+    Mhat = np.array([rr_mass(t) for t in th])
+    phi = np.linalg.inv(Ms)
+    eta = phi @ Mhat
+    chk = check_samples(rr_design.K, rr_design.gamma, eta, phi, rr_design.weights)
+    assert chk.stable_fraction == 1.0 and chk.within_gamma_fraction >= 0.99
+
+
+def test_paper_mode_blows_up_and_warns():
+    """Eq. (35) taken literally on the paper's vertices returns gains above 1e4 and warns."""
+    with pytest.warns(GainBlowupWarning, match="no finite optimum"):
+        res = synthesize(PAPER_VERTICES, mode="paper")
+    assert np.abs(res.K).max() > 1e4 and res.region is None
+
+
+def test_contradictory_constraints_are_infeasible():
+    """A gain bound of 1 with poles left of −10 is impossible and names the region."""
+    with pytest.raises(InfeasibleError, match="alpha=10"):
+        synthesize(PAPER_VERTICES, region=PoleRegion(alpha=10.0, radius=100.0), k_bound=1.0)
+
+
+def test_gain_bound_is_respected():
+    """k_bound = 200 gives ‖K‖₂ ≤ 200 (and a larger γ than the unbounded design)."""
+    free = synthesize(PAPER_VERTICES)
+    bounded = synthesize(PAPER_VERTICES, k_bound=200.0)
+    assert np.linalg.norm(bounded.K, 2) <= 200.0 * (1 + 1e-6)
+    assert bounded.gamma >= free.gamma * (1 - 1e-6)
+
+
+def test_inaccurate_solution_is_refused_or_replaced():
+    """max_iter = 2 fails without fallback; with fallback the accepted result verifies."""
+    with pytest.raises(SolverError, match="CLARABEL"):
+        synthesize(PAPER_VERTICES[:1], solver_options={"max_iter": 2}, fallback=False)
+    try:
+        res = synthesize(PAPER_VERTICES[:1], solver_options={"max_iter": 2})
+    except SolverError as exc:
+        assert exc.attempts[0] == "CLARABEL:max_iter"
+    else:
+        assert res.attempts[0] == "CLARABEL:max_iter" and res.solver == "SCS"
+        assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
+
+
+def test_ipm_agrees_with_clarabel():
+    """rbctrl's interior-point back-end reaches Clarabel's γ on a small polytope."""
+    vs = synthetic_vertices(2, 4, seed=1)
+    a = synthesize(vs, solver="CLARABEL")
+    b = synthesize(vs, solver="IPM", fallback=False)
+    assert b.gamma == pytest.approx(a.gamma, rel=1e-5)
+
+
+def test_input_validation():
+    """Bad weights, modes and vertex sets raise InvalidInputError with the value."""
+    with pytest.raises(InvalidInputError, match="-1"):
+        Weights(rho=-1)
+    with pytest.raises(InvalidInputError, match="'nope'"):
+        synthesize(PAPER_VERTICES, mode="nope")
+    with pytest.raises(InvalidInputError, match="at least one"):
+        synthesize([])
+
+
+def test_benchmark_helper_reports_times():
+    """benchmark_lmi returns separate compile and solve times and the status."""
+    out = benchmark_lmi(2, 4, seed=0)
+    assert out["status"] == "optimal" and out["compile_s"] >= 0 and out["solve_s"] > 0
