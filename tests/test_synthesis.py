@@ -36,7 +36,7 @@ def rr_mass(theta2, m1=M1, m2=M2):
 
 @pytest.fixture(scope="module")
 def rr_box():
-    """2^6 box over φ11, φ12 = φ21, φ22 (closed form, θ2 ∈ [0, π], +1 %) and η11, η21, η22 ± 2e-3."""
+    """2^6 box over φ11, φ12 = φ21, φ22 (closed form, θ2 ∈ [0, π], +1 %), η11, η21, η22 ± 2e-3."""
     phis = np.array([np.linalg.inv(rr_mass(t)) for t in np.linspace(0, np.pi, 721)])
     lo, hi = phis.min(axis=0), phis.max(axis=0)
     pad = 0.01 * (hi - lo)

@@ -23,7 +23,7 @@ def test_lightly_damped_second_order_peak():
 
 
 def test_matches_python_control_linfnorm():
-    """hinf_norm agrees with python-control's linfnorm (SLICOT AB13DD) on random stable MIMO systems."""
+    """hinf_norm agrees with python-control linfnorm (SLICOT AB13DD) on random stable systems."""
     rng = np.random.default_rng(3)
     for _ in range(5):
         A = rng.standard_normal((5, 5))
