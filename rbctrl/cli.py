@@ -132,7 +132,7 @@ def _uncertainty(args) -> int:
 
 
 def _design(args) -> int:
-    from .pipeline import run_design
+    from .design import run_design
 
     design = run_design(
         args.robot,
@@ -155,7 +155,7 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
-    from .pipeline import run_simulate
+    from .runner import run_simulate
 
     run_simulate(
         args.design,
@@ -172,10 +172,10 @@ def _simulate(args) -> int:
 
 
 def _animate(args) -> int:
-    from .pipeline import run_animate
+    from .runner import run_animate
 
     info = run_animate(args.results, args.out)
-    print(f"wrote {args.out} ({info})")
+    print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
     return 0
 
 

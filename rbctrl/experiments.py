@@ -380,6 +380,10 @@ def run_monte_carlo(
             "final_std_rad": std[-1].tolist(),
             "rms_error_mean_rad": float(np.mean([p["rms_error"] for p in per])),
             "settling_time_max_s": max((p["settling_time"] or np.inf) for p in per),
+            # Per joint, worst (or mean, for RMS) over the plants.
+            "rms_error": np.mean([p["rms_error_per_joint"] for p in per], axis=0).tolist(),
+            "max_error": np.max([p["max_error_per_joint"] for p in per], axis=0).tolist(),
+            "peak_torque": float(max(p["peak_torque"] for p in per)),
         }
     settings = {
         "n_plants": n_plants,

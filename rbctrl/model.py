@@ -59,6 +59,7 @@ class Robot:
         viscous: np.ndarray | None = None,
         coulomb: np.ndarray | None = None,
         visual_loader=None,
+        mesh_files: Sequence[Path] = (),
     ) -> None:
         self.model = model
         self.data = model.createData()
@@ -77,6 +78,8 @@ class Robot:
             raise ModelError("friction vectors must have shape (nv,)", value=nv)
         self._visual_loader = visual_loader
         self._visual_model = None
+        #: Mesh files the URDF validation confined to the robot's package (real paths).
+        self.mesh_files = tuple(Path(p) for p in mesh_files)
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -135,6 +138,7 @@ class Robot:
             tip=tip_name,
             links=links,
             visual_loader=load_visuals,
+            mesh_files=report.mesh_files,
         )
         robot._check_mass_matrix()
         return robot

@@ -63,4 +63,5 @@ def perturbed_copy(
         viscous=viscous,
         coulomb=coulomb,
         visual_loader=robot._visual_loader,
+        mesh_files=robot.mesh_files,
     )

@@ -1,0 +1,266 @@
+"""A complete design: samples → polytope → K, γ → certificate, and its ``design.json``.
+
+``design.json`` is the contract between ``rbctrl design`` and ``rbctrl simulate`` (and any
+other tool): its keys are listed in :data:`REQUIRED_KEYS`; matrices are nested lists, the
+vertices carry B = [0; η] and B1 = [0; φ] as in Eq. (21).
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .baselines import PAPER_K, closed_loop_gamma, pd_gain
+from .errors import DesignFileError
+from .io import read_json, write_json
+from .model import Robot
+from .pipeline import UncertaintyResult, run_uncertainty
+from .polytope import Polytope, build_polytope, coverage
+from .regions import PoleRegion
+from .synthesis import DEFAULT_REGION, DEFAULT_WEIGHTS, SynthesisResult, Weights, synthesize
+from .verification import SampleCheck, check_samples
+
+__all__ = ["CONVENTION", "REQUIRED_KEYS", "Design", "LoadedDesign", "load_design", "run_design"]
+
+CONVENTION = "x = [e; de], e = q_ref - q, u = -K x"
+REQUIRED_KEYS = {
+    "robot": ("name", "urdf", "nv", "joints"),
+    "controller": ("K", "gamma", "status", "solver"),
+    "baselines": ("pd",),
+}
+#: Fresh plants used to certify a design (the H∞ norm of each is computed independently).
+N_CERTIFY = 1000
+
+
+@dataclass(frozen=True)
+class Design:
+    """Everything that went into a design and what certifies it."""
+
+    uncertainty: UncertaintyResult
+    polytope: Polytope
+    coverage: float
+    result: SynthesisResult
+    check: SampleCheck
+    baselines: dict
+
+    @property
+    def robot(self) -> Robot:
+        """The identified model."""
+        return self.uncertainty.robot
+
+    def to_dict(self) -> dict:
+        """The ``design.json`` document."""
+        robot, res = self.robot, self.result
+        C, D = res.weights.matrices(robot.nv)
+        D1 = np.zeros((C.shape[0], robot.nv))
+        unc = self.uncertainty.to_dict()
+        region = None if res.region is None else res.region.to_dict()
+        return {
+            "rbctrl_version": __version__,
+            "robot": {
+                "name": robot.name,
+                "urdf": str(robot.urdf_path),
+                "package_dirs": [str(p) for p in robot.package_dirs],
+                "tip": robot.tip,
+                "nv": robot.nv,
+                "joints": list(robot.joint_names),
+            },
+            "convention": CONVENTION,
+            "uncertainty": {
+                key: unc[key]
+                for key in (
+                    "parameters",
+                    "state_ranges",
+                    "n_parameter_samples",
+                    "n_state_samples",
+                    "seed",
+                    "eta",
+                    "lambda",
+                    "phi",
+                    "lambda_ratio",
+                )
+            },
+            "polytope": {
+                "method": self.polytope.method,
+                "description": self.polytope.description,
+                "vertices": [
+                    {"A": v.A, "B": v.B, "B1": v.B1, "C": C, "D": D, "D1": D1}
+                    for v in self.polytope.vertices
+                ],
+                "coverage": self.coverage,
+            },
+            "controller": {
+                "K": res.K,
+                "gamma": res.gamma,
+                "pole_region": region,
+                "weights": res.weights.to_dict(),
+                "mode": res.mode,
+                "status": res.status,
+                "solver": res.solver,
+                "compile_time": res.compile_time,
+                "solve_time": res.solve_time,
+                "lmi_margin": res.lmi_margin,
+            },
+            "verification": {
+                "vertex_hinf_norms": res.hinf_norms,
+                "vertex_max_real_pole": [float(p.real.max()) for p in res.poles],
+                "fresh_samples": self.check.n,
+                "fresh_stable_fraction": self.check.stable_fraction,
+                "fresh_within_gamma_fraction": self.check.within_gamma_fraction,
+                "fresh_worst_norm": self.check.worst_norm,
+            },
+            "baselines": self.baselines,
+        }
+
+    def certified(self) -> bool:
+        """Every vertex norm ≤ γ(1 + 1e-4), all fresh plants stable, ≥ 99 % within γ."""
+        return bool(
+            np.max(self.result.hinf_norms) <= self.result.gamma * (1 + 1e-4)
+            and self.check.stable_fraction == 1.0
+            and self.check.within_gamma_fraction >= 0.99
+        )
+
+    def summary(self) -> str:
+        """A short text: γ, K, poles, coverage, certificate, baselines."""
+        res = self.result
+        poles = np.concatenate(res.poles)
+        with np.printoptions(precision=4, suppress=True, linewidth=100):
+            k_text = str(np.round(res.K, 4))
+        lines = [
+            f"robot {self.robot.name} ({self.robot.nv} joints), polytope {self.polytope.method}"
+            f" with {len(self.polytope.vertices)} vertices, coverage {100 * self.coverage:.1f} %",
+            f"gamma = {res.gamma:.4g}  ({res.solver}, {res.status}, solve {res.solve_time:.2f} s)",
+            f"K (u = -K x) =\n{k_text}",
+            f"closed-loop poles over the vertices: Re in [{poles.real.min():.4g}, "
+            f"{poles.real.max():.4g}], |s| <= {np.abs(poles).max():.4g}",
+            f"certificate: vertex norms <= {np.max(res.hinf_norms):.4g}; "
+            f"{self.check.n} fresh plants: {100 * self.check.stable_fraction:.1f} % stable, "
+            f"{100 * self.check.within_gamma_fraction:.1f} % within gamma -> "
+            f"{'CERTIFIED' if self.certified() else 'NOT certified'}",
+        ]
+        for name, b in self.baselines.items():
+            lines.append(f"baseline {name}: gamma = {b['gamma']:.4g} on the same polytope")
+        return "\n".join(lines)
+
+
+def _region(alpha, radius, damping) -> PoleRegion:
+    base = DEFAULT_REGION
+    return PoleRegion(
+        alpha=base.alpha if alpha is None else alpha,
+        radius=base.radius if radius is None else radius,
+        damping=base.damping if damping is None else damping,
+    )
+
+
+def run_design(
+    robot,
+    *,
+    uncertainty=None,
+    n_parameters: int = 1000,
+    n_states: int = 100,
+    seed: int = 0,
+    polytope: str = "auto",
+    alpha: float | None = None,
+    radius: float | None = None,
+    damping: float | None = None,
+    rho: float | None = None,
+    paper: bool = False,
+    out: str | os.PathLike[str] | None = None,
+    verbose: bool = False,
+    unc: UncertaintyResult | None = None,
+) -> Design:
+    """Sample, build the polytope, synthesise K, certify on fresh plants, write design.json.
+
+    With ``paper=True`` Eq. (35) is solved literally (C = I, D = 0, no region) on the
+    paper's two-vertex polytope unless another ``polytope`` is named.
+    """
+    if unc is None:
+        unc = run_uncertainty(
+            robot,
+            uncertainty=uncertainty,
+            n_parameters=n_parameters,
+            n_states=n_states,
+            seed=seed,
+            verbose=verbose,
+        )
+    method = "paper" if paper and polytope == "auto" else polytope
+    poly = build_polytope(unc.samples, method)
+    cov = coverage(poly, unc.fresh)
+    weights = DEFAULT_WEIGHTS if rho is None else Weights(rho=rho)
+    with warnings.catch_warnings():
+        if not verbose:
+            warnings.simplefilter("ignore")
+        result = synthesize(
+            poly.vertices,
+            region=_region(alpha, radius, damping),
+            weights=weights,
+            mode="paper" if paper else "robust",
+        )
+    step = max(1, len(unc.fresh.eta) // N_CERTIFY)
+    check = check_samples(
+        result.K, result.gamma, unc.fresh.eta[::step], unc.fresh.phi[::step], result.weights
+    )
+    n = unc.robot.nv
+    baselines = {"pd": {"K": pd_gain(n)}}
+    if n == 2:
+        baselines["paper"] = {"K": np.array(PAPER_K)}
+    for b in baselines.values():
+        b["gamma"] = closed_loop_gamma(b["K"], poly.vertices, result.weights)
+    design = Design(unc, poly, cov, result, check, baselines)
+    if out is not None:
+        write_json(out, design.to_dict())
+    return design
+
+
+@dataclass(frozen=True)
+class LoadedDesign:
+    """A design.json read back: the robot it is for and the gains to compare."""
+
+    robot: Robot
+    gains: dict[str, np.ndarray]
+    data: dict
+
+
+def load_design(path: str | os.PathLike[str]) -> LoadedDesign:
+    """Read design.json, check its keys, rebuild its robot and check the robot matches.
+
+    Raises:
+        DesignFileError: Unreadable, missing keys, non-finite gains, or another robot.
+    """
+    data = read_json(path, what="design file")
+    for block, keys in REQUIRED_KEYS.items():
+        if not isinstance(data.get(block), dict):
+            raise DesignFileError(f"{path}: missing block {block!r}", value=block)
+        missing = [k for k in keys if k not in data[block]]
+        if missing:
+            raise DesignFileError(f"{path}: {block} lacks keys {missing}", value=missing)
+    info = data["robot"]
+    src = Path(info["urdf"])
+    robot = Robot.from_urdf(
+        src, package_dirs=info.get("package_dirs") or None, tip=info.get("tip"), name=info["name"]
+    )
+    if robot.nv != info["nv"] or list(robot.joint_names) != list(info["joints"]):
+        raise DesignFileError(
+            f"{path} is for joints {info['joints']}, but {src} has {list(robot.joint_names)}",
+            value=info["joints"],
+        )
+    gains = {"hinf": data["controller"]["K"]}
+    gains.update({name: b["K"] for name, b in data["baselines"].items()})
+    out = {}
+    for name, K in gains.items():
+        try:
+            arr = np.asarray(K, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise DesignFileError(f"{path}: gain {name!r} is not numeric", value=name) from exc
+        if arr.shape != (robot.nv, 2 * robot.nv) or not np.all(np.isfinite(arr)):
+            raise DesignFileError(
+                f"{path}: gain {name!r} must be a finite {robot.nv}x{2 * robot.nv} matrix",
+                value=name,
+            )
+        out[name] = arr
+    return LoadedDesign(robot, out, data)

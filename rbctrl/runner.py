@@ -1,0 +1,245 @@
+"""Run the paper's experiments for a design and replay them: ``simulate`` and ``animate``.
+
+A results folder holds ``results.json`` (metrics per experiment and controller, the claims
+as ratios), ``figures/*.png`` and ``trajectories.npz`` (the motion the animation replays).
+"""
+
+from __future__ import annotations
+
+import io
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .animation import ExportInfo, Track, export_animation
+from .design import LoadedDesign, load_design
+from .errors import DesignFileError, SimulationError
+from .experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
+from .io import read_json, write_atomic, write_json
+from .plots import (
+    plot_circle,
+    plot_disturbance_error,
+    plot_disturbance_torque,
+    plot_monte_carlo,
+    plot_step,
+)
+
+__all__ = ["EXPERIMENTS", "SimulationRun", "results_metrics", "run_animate", "run_simulate"]
+
+EXPERIMENTS = ("step", "circle", "disturbance", "montecarlo")
+#: Controller colours in figures and animations (H∞ solid, baselines as ghosts).
+COLORS = {"hinf": (0.15, 0.35, 0.8), "pd": (0.85, 0.3, 0.1), "paper": (0.2, 0.6, 0.2)}
+
+
+def results_metrics(metrics: dict, *, workspace: bool = False) -> dict:
+    """METRICS of results.json: per-joint RMS/max error [rad], settling [s], peak τ [N·m]."""
+    out = {
+        "rms_error": metrics["rms_error_per_joint"],
+        "max_error": metrics["max_error_per_joint"],
+        "settling_time": metrics["settling_time"],
+        "overshoot_percent": metrics["overshoot"],
+        "peak_torque": metrics["peak_torque"],
+        "rms_torque": metrics["rms_torque"],
+    }
+    if workspace:
+        out["workspace_rms_error"] = metrics["workspace_rms"]
+        out["workspace_max_error"] = metrics["workspace_max"]
+    return out
+
+
+@dataclass(frozen=True)
+class SimulationRun:
+    """Experiments of one design: their results and the JSON written for them."""
+
+    design: LoadedDesign
+    experiments: dict
+    results: dict
+
+
+def run_simulate(
+    design: str | os.PathLike[str] | LoadedDesign,
+    *,
+    experiment: str = "all",
+    plants: int = 20,
+    noise: float | None = None,
+    seed: int = 0,
+    quick: bool = False,
+    out: str | os.PathLike[str] | None = None,
+    verbose: bool = False,
+    executor=None,
+) -> SimulationRun:
+    """Run the requested experiments (Figs. 3–7) for every gain of a design.
+
+    Args:
+        design: design.json (or a loaded one).
+        experiment: ``"step"``, ``"circle"``, ``"disturbance"``, ``"montecarlo"`` or ``"all"``.
+        plants: Monte Carlo plants.
+        noise: Sensor noise σ on q [rad] for the circle (σ on q̇ is ten times it); default
+            5e-4 rad.
+        seed: Seed of the noise and of the plants.
+        quick: Short horizons (for tests).
+        out: Folder for results.json, figures/ and trajectories.npz.
+        executor: ``concurrent.futures.Executor`` for the Monte Carlo campaign.
+    """
+    from .simulation import SensorNoise
+
+    loaded = design if isinstance(design, LoadedDesign) else load_design(design)
+    wanted = EXPERIMENTS if experiment == "all" else (experiment,)
+    if any(w not in EXPERIMENTS for w in wanted):
+        raise SimulationError(
+            f"unknown experiment {experiment!r}; choose from {', '.join(EXPERIMENTS)} or all",
+            value=experiment,
+        )
+    if int(plants) < 2:
+        raise SimulationError(f"--plants must be ≥ 2, got {plants}", value=plants)
+    robot, gains = loaded.robot, loaded.gains
+    circle_noise = {} if noise is None else {"noise": SensorNoise(noise, 10 * noise)}
+    exps = {}
+    if "step" in wanted:
+        exps["step"] = run_step(robot, gains, duration=2.0 if quick else 5.0, seed=seed)
+    if "circle" in wanted:
+        exps["circle"] = run_circle(
+            robot, gains, turns=1 if quick else 2, seed=seed, **circle_noise
+        )
+    if "disturbance" in wanted:
+        exps["disturbance"] = run_disturbance(robot, gains, duration=1.5 if quick else 3.0)
+    if "montecarlo" in wanted:
+        exps["monte_carlo"] = run_monte_carlo(
+            robot,
+            gains,
+            n_plants=plants,
+            seed=seed,
+            duration=2.0 if quick else 5.0,
+            executor=executor,
+            progress=verbose,
+        )
+    results = _results(loaded, exps, seed=seed, quick=quick)
+    if out is not None:
+        _write(Path(out), robot, exps, results)
+    return SimulationRun(loaded, exps, results)
+
+
+def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dict:
+    body = {}
+    for name, exp in exps.items():
+        if name == "monte_carlo":
+            body[name] = {
+                ctrl: {**m, "dispersion": m["dispersion_std_max_rad"]}
+                for ctrl, m in exp.to_dict()["metrics"].items()
+            }
+            body[name]["settings"] = exp.to_dict()["settings"]
+        else:
+            d = exp.to_dict()
+            body[name] = {
+                ctrl: results_metrics(m, workspace=name == "circle")
+                for ctrl, m in d["metrics"].items()
+            }
+            body[name]["settings"] = d["settings"]
+    return {
+        "rbctrl_version": __version__,
+        "robot": loaded.data["robot"]["name"],
+        "convention": loaded.data.get("convention"),
+        "seed": seed,
+        "quick": quick,
+        "experiments": body,
+        "claims": claims(
+            circle=exps.get("circle"),
+            disturbance=exps.get("disturbance"),
+            monte_carlo=exps.get("monte_carlo"),
+        ),
+    }
+
+
+def _write(out: Path, robot, exps: dict, results: dict) -> None:
+    figs = out / "figures"
+    plotters = {
+        "step": [("step.png", plot_step)],
+        "disturbance": [
+            ("disturbance_error.png", plot_disturbance_error),
+            ("disturbance_torque.png", plot_disturbance_torque),
+        ],
+        "monte_carlo": [("monte_carlo.png", plot_monte_carlo)],
+    }
+    for name, exp in exps.items():
+        if name == "circle":
+            plot_circle(exp, robot, figs / "circle.png")
+        for fname, fn in plotters.get(name, []):
+            fn(exp, figs / fname)
+    arrays = {}
+    for name, exp in exps.items():
+        if name == "monte_carlo":
+            arrays["monte_carlo/t"] = exp.t
+            for ctrl, q in exp.q.items():
+                arrays[f"monte_carlo/{ctrl}/q"] = q
+            continue
+        for ctrl, run in exp.runs.items():
+            arrays[f"{name}/{ctrl}/t"] = run.t
+            arrays[f"{name}/{ctrl}/q"] = run.q
+            arrays[f"{name}/{ctrl}/q_ref"] = run.q_ref
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    write_atomic(out / "trajectories.npz", buf.getvalue())
+    write_json(out / "results.json", {**results, "design": str(out / "design.json")})
+
+
+def run_animate(
+    results_dir: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    *,
+    design: str | os.PathLike[str] | None = None,
+    experiment: str | None = None,
+    fps: float = 30.0,
+) -> ExportInfo:
+    """Replay a results folder as one offline HTML file (H∞ solid, baselines ghosted).
+
+    The circle is shown with its reference path when it was simulated, else the first
+    experiment found; Monte Carlo plants become translucent ghosts of the step.
+    """
+    folder = Path(results_dir)
+    results = read_json(folder / "results.json", what="results file")
+    design_path = Path(design) if design else Path(results.get("design", folder / "design.json"))
+    if not design_path.is_file():
+        raise DesignFileError(
+            f"no design.json beside {folder} (pass design=...)", value=str(design_path)
+        )
+    loaded = load_design(design_path)
+    try:
+        data = np.load(folder / "trajectories.npz")
+    except (OSError, ValueError) as exc:
+        raise DesignFileError(f"cannot read {folder / 'trajectories.npz'}: {exc}") from exc
+    keys = set(data.files)
+    order = [experiment] if experiment else ["circle", "step", "disturbance"]
+    exp = next((e for e in order if f"{e}/hinf/q" in keys), None)
+    if exp is None:
+        raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
+    robot = loaded.robot
+    tracks = []
+    for ctrl in loaded.gains:
+        if f"{exp}/{ctrl}/q" not in keys:
+            continue
+        tracks.append(
+            Track(
+                ctrl,
+                data[f"{exp}/{ctrl}/q"],
+                data[f"{exp}/{ctrl}/t"],
+                color=COLORS.get(ctrl, (0.5, 0.5, 0.5)),
+                opacity=1.0 if ctrl == "hinf" else 0.35,
+            )
+        )
+    ref = None
+    if exp == "circle":
+        q_ref = data["circle/hinf/q_ref"]
+        ref = np.array([robot.frame_position(q) for q in q_ref[:: max(1, len(q_ref) // 400)]])
+    return export_animation(
+        robot.model,
+        robot.visual_model,
+        tracks,
+        out,
+        fps=fps,
+        reference_path=ref,
+        title=f"rbctrl — {robot.name}: {exp} (H∞ solid, baselines translucent)",
+        allowed_roots=robot.mesh_files,
+    )
