@@ -115,7 +115,7 @@ def render_report(
         f"<h1>{html.escape(title)}</h1>",
     ]
     if summary:
-        parts.append(table_html(["", ""], list(summary.items())))
+        parts.append(table_html(["summary", ""], list(summary.items())))
     parts += [s.html() for s in sections]
     if animation:
         src = html.escape(animation)
