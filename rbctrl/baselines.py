@@ -10,19 +10,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from rbctrl.errors import InvalidInputError
+from rbctrl.paper import PAPER_K
 from rbctrl.polytope import Vertex
 from rbctrl.verification import closed_loop, hinf_norm
 
 __all__ = ["PAPER_K", "closed_loop_gamma", "pd_gain"]
-
-#: The paper's robust gain, Eq. (39), for the RR arm (n = 2).
-PAPER_K = np.array(
-    [
-        [115.9557, -60.8995, 46.6925, -25.0189],
-        [54.4661, 275.7196, 22.9276, 111.5929],
-    ]
-)
-PAPER_K.setflags(write=False)
 
 
 def pd_gain(n: int, omega_n: float = 1.8, zeta: float = 1.0) -> np.ndarray:

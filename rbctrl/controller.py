@@ -30,44 +30,16 @@ import numpy as np
 import pinocchio as pin
 
 from .checks import as_matrix, finite_scalar
-from .errors import InvalidInputError
 
 __all__ = [
-    "PAPER_K",
     "ComputedTorque",
     "check_gains",
     "closed_loop_matrix",
     "closed_loop_poles",
-    "pd_gains",
 ]
-
-#: Eq. (39) of the paper: the H∞ gain of the RR arm, shape (2, 4), u = −K x.
-PAPER_K = np.array(
-    [
-        [115.9557, -60.8995, 46.6925, -25.0189],
-        [54.4661, 275.7196, 22.9276, 111.5929],
-    ]
-)
-PAPER_K.setflags(write=False)
 
 #: Default stiction velocity band [rad/s] shared with the plant model.
 V_EPS = 1e-4
-
-
-def pd_gains(n: int, omega_n: float = 1.8, zeta: float = 1.0) -> np.ndarray:
-    """Decoupled PD gain K = [ω_n² I, 2ζω_n I], shape (n, 2n) (Section 6.1 of the paper).
-
-    Args:
-        n: Number of joints.
-        omega_n: Natural frequency ω_n [rad/s] (paper: 1.8 → k_p = 3.24).
-        zeta: Damping ratio ζ (paper: 1 → k_d = 3.6 [1/s]).
-    """
-    if int(n) != n or n < 1:
-        raise InvalidInputError(f"n must be a positive integer, got {n!r}", value=n)
-    w = finite_scalar(omega_n, "omega_n", low=0.0, strict_low=True)
-    z = finite_scalar(zeta, "zeta", low=0.0)
-    eye = np.eye(int(n))
-    return np.hstack([w * w * eye, 2.0 * z * w * eye])
 
 
 def check_gains(K, n: int) -> np.ndarray:

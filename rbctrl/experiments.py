@@ -1,7 +1,7 @@
 """The numerical experiments of Section 6.2 of the paper, for any arm and any set of gains.
 
 Every experiment takes ``gains``, a mapping controller name → K (shape (n, 2n), u = −K x),
-e.g. ``{"hinf": K_hinf, "pd": pd_gains(n), "paper": PAPER_K}``, runs each on the same
+e.g. ``{"hinf": K_hinf, "pd": pd_gain(n), "paper": PAPER_K}``, runs each on the same
 plant and returns a frozen result whose ``to_dict()`` is JSON-ready.
 
 Choices (documented here once):

@@ -46,3 +46,4 @@ PAPER_K = np.array(
         [54.4661, 275.7196, 22.9276, 111.5929],
     ]
 )
+PAPER_K.setflags(write=False)

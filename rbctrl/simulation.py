@@ -479,8 +479,8 @@ def benchmark_simulation(duration: float = 10.0, dt: float = 1e-3, repeats: int 
         ``repeats``), ``pinocchio_floor_ratio`` (wall time over the time of the same
         Pinocchio calls alone: 4 ABA + 1 RNEA per tick), and the raw timings [s].
     """
-    from .controller import PAPER_K
     from .model import Robot
+    from .paper import PAPER_K
     from .trajectories import Circle, circle_trajectory, planar_rr
 
     robot = Robot.from_name("rr_planar")

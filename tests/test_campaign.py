@@ -7,8 +7,9 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
+from rbctrl.baselines import PAPER_K
+from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.campaign import PlantSpec, Progress, run_campaign, sample_mass_plants
-from rbctrl.controller import PAPER_K, pd_gains
 from rbctrl.experiments import run_monte_carlo
 from rbctrl.model import Robot
 

@@ -3,13 +3,9 @@
 import numpy as np
 import pytest
 
-from rbctrl.controller import (
-    PAPER_K,
-    ComputedTorque,
-    check_gains,
-    closed_loop_poles,
-    pd_gains,
-)
+from rbctrl.baselines import PAPER_K
+from rbctrl.baselines import pd_gain as pd_gains
+from rbctrl.controller import ComputedTorque, check_gains, closed_loop_poles
 from rbctrl.errors import InvalidInputError
 from rbctrl.model import Robot
 

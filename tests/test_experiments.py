@@ -5,7 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from rbctrl.controller import PAPER_K, pd_gains
+from rbctrl.baselines import PAPER_K
+from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.experiments import (
     claims,
     run_circle,

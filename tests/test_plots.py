@@ -3,7 +3,8 @@
 import pytest
 
 from rbctrl import plots
-from rbctrl.controller import PAPER_K, pd_gains
+from rbctrl.baselines import PAPER_K
+from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.experiments import run_circle, run_disturbance, run_monte_carlo, run_step
 from rbctrl.model import Robot
 

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from rbctrl.controller import PAPER_K, ComputedTorque, closed_loop_matrix, pd_gains
+from rbctrl.baselines import PAPER_K
+from rbctrl.baselines import pd_gain as pd_gains
+from rbctrl.controller import ComputedTorque, closed_loop_matrix
 from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
 from rbctrl.model import Robot
 from rbctrl.simulation import (
