@@ -113,6 +113,10 @@ def render_report(
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
         f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head><body>",
         f"<h1>{html.escape(title)}</h1>",
+        # Script errors land in #rbctrl-errors, where the browser tests read them.
+        '<pre id="rbctrl-errors" hidden></pre><script>window.addEventListener("error",'
+        ' e => { document.getElementById("rbctrl-errors").textContent += e.message + "\\n"; });'
+        "</script>",
     ]
     if summary:
         parts.append(table_html(["summary", ""], list(summary.items())))

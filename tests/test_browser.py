@@ -46,3 +46,15 @@ def test_animation_page_renders_without_errors(tmp_path):
     blank = run_page(_rr_animation(tmp_path / "ghost.html", opacity=1e-6), tmp_path).pixels()
     changed = np.abs(img - blank).max(axis=2) > 0.1
     assert np.count_nonzero(changed) > 300
+
+
+def test_demo_report_and_animation_render(quick_demo, tmp_path):
+    """The demo's report.html and animation.html load in Chromium without script errors."""
+    require_chromium()
+    out, status = quick_demo
+    assert status == 0
+    for name, size in (("report.html", (1000, 1400)), ("animation.html", (800, 600))):
+        run = run_page(out / name, tmp_path, window_size=size, budget_ms=5000)
+        assert run.page_errors == [], name
+        assert run.console_errors == [], name
+        assert run.pixels().std(axis=(0, 1)).max() > 0.05, name  # not a blank page

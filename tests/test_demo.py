@@ -7,22 +7,31 @@ import re
 
 import pytest
 
-from rbctrl.cli import main
+pytestmark = pytest.mark.slow
 
 
-@pytest.mark.slow
-def test_quick_demo_writes_everything(tmp_path, capsys):
+def test_quick_demo_writes_everything(quick_demo):
     """`rbctrl demo --quick` writes the report, animation, design, results and figures."""
-    out = tmp_path / "out"
-    assert main(["demo", "--quick", "--out", str(out)]) == 0
+    out, status = quick_demo
+    assert status == 0
     for name in ("report.html", "animation.html", "design.json", "results.json"):
         assert (out / name).stat().st_size > 1000
     assert len(list((out / "figures").glob("*.png"))) == 5
     report = (out / "report.html").read_text()
     assert not re.search(r"""(src|href)=["']https?://""", report)
     assert "Tables 2-4" in report and "certified" in report
+    assert report.count("data:image/png;base64,") == 5
+
+
+def test_quick_demo_certifies_and_reports_claims(quick_demo):
+    """The quick demo's design is certified and every claim is reported as a ratio."""
+    out, _ = quick_demo
     design = json.loads((out / "design.json").read_text())
-    assert design["verification"]["fresh_stable_fraction"] == 1.0
+    ver = design["verification"]
+    assert ver["fresh_stable_fraction"] == 1.0 and ver["fresh_within_gamma_fraction"] >= 0.99
+    assert max(ver["vertex_hinf_norms"]) <= design["controller"]["gamma"] * (1 + 1e-4)
     results = json.loads((out / "results.json").read_text())
-    assert set(results["claims"]) == {"circle_tracking", "disturbance_rejection", "mass_dispersion"}
-    assert "report:" in capsys.readouterr().out
+    claims = results["claims"]
+    assert set(claims) == {"circle_tracking", "disturbance_rejection", "mass_dispersion"}
+    for c in claims.values():
+        assert c["ratio"] == pytest.approx(c["pd"] / c["hinf"])
