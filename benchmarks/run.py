@@ -48,6 +48,34 @@ def mc_batched_vs_naive(name: str, quick: bool) -> dict:
     }
 
 
+def campaign_scaling(quick: bool) -> dict:
+    """Monte Carlo plants per second on 2 worker processes against 1, same plants."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from rbctrl.baselines import PAPER_K, pd_gain
+    from rbctrl.experiments import run_monte_carlo
+
+    robot = Robot.from_name("rr_planar")
+    gains = {"hinf": PAPER_K, "pd": pd_gain(2)}
+    plants, duration = (4, 1.0) if quick else (8, 3.0)
+    rate = {}
+    for workers in (1, 2):
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            pool.submit(int, 0).result()  # start the workers before timing
+            t0 = time.perf_counter()
+            run_monte_carlo(
+                robot, gains, n_plants=plants, duration=duration, executor=pool, chunksize=1
+            )
+            rate[workers] = plants / (time.perf_counter() - t0)
+    return {
+        "name": "campaign_plants_per_s_2_vs_1_workers",
+        "value": rate[2],
+        "unit": "plants/s",
+        "baseline": rate[1],
+        "ratio": rate[2] / rate[1],
+    }
+
+
 def optional_rows(quick: bool) -> list[dict]:
     """Rows of later layers (synthesis, simulation), when those are installed."""
     rows = []
@@ -84,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     Robot.from_name("rr_planar")  # warm-up imports
     rows = [mc_batched_vs_naive("rr_planar", args.quick), mc_batched_vs_naive("ur5", args.quick)]
     rows += optional_rows(args.quick)
+    rows.append(campaign_scaling(args.quick))
     print(f"{'name':<32}{'value':>14}{'unit':>22}{'baseline':>14}{'ratio':>10}")
     for r in rows:
         print(

@@ -26,7 +26,8 @@ EXAMPLES = {
     "  rbctrl design rr_planar --paper --out paper.json",
     "simulate": "rbctrl simulate design.json --experiment all --out results/\n"
     "  rbctrl simulate design.json --experiment montecarlo --plants 200 --out mc/",
-    "animate": "rbctrl animate results/ --out motion.html",
+    "animate": "rbctrl animate results/ --out motion.html\n"
+    "  rbctrl animate results/ --experiment montecarlo --out ghosts.html",
     "demo": "rbctrl demo\n  rbctrl demo --robot ur5 --quick --out ur5-out",
 }
 
@@ -82,6 +83,11 @@ def _parser() -> argparse.ArgumentParser:
 
     p = add("animate", "Replay simulation results as one offline HTML animation.")
     p.add_argument("results", type=Path, help="folder written by 'rbctrl simulate'")
+    p.add_argument(
+        "--experiment",
+        choices=["circle", "step", "disturbance", "montecarlo"],
+        help="what to replay (default: the circle; montecarlo: every plant as a ghost)",
+    )
     p.add_argument("--out", type=Path, required=True, metavar="FILE.html")
 
     p = add("demo", "The paper's whole case study: tables, design, experiments, report.")
@@ -174,7 +180,7 @@ def _simulate(args) -> int:
 def _animate(args) -> int:
     from .runner import run_animate
 
-    info = run_animate(args.results, args.out)
+    info = run_animate(args.results, args.out, experiment=args.experiment)
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
     return 0
 

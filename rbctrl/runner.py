@@ -211,16 +211,15 @@ def run_animate(
     except (OSError, ValueError) as exc:
         raise DesignFileError(f"cannot read {folder / 'trajectories.npz'}: {exc}") from exc
     keys = set(data.files)
-    order = [experiment] if experiment else ["circle", "step", "disturbance"]
-    exp = next((e for e in order if f"{e}/hinf/q" in keys), None)
-    if exp is None:
-        raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
     robot = loaded.robot
-    tracks = []
-    for ctrl in loaded.gains:
-        if f"{exp}/{ctrl}/q" not in keys:
-            continue
-        tracks.append(
+    if experiment == "montecarlo":
+        tracks, ref, exp = _monte_carlo_tracks(robot, loaded, data, keys), None, "montecarlo"
+    else:
+        order = [experiment] if experiment else ["circle", "step", "disturbance"]
+        exp = next((e for e in order if f"{e}/hinf/q" in keys), None)
+        if exp is None:
+            raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
+        tracks = [
             Track(
                 ctrl,
                 data[f"{exp}/{ctrl}/q"],
@@ -228,11 +227,14 @@ def run_animate(
                 color=COLORS.get(ctrl, (0.5, 0.5, 0.5)),
                 opacity=1.0 if ctrl == "hinf" else 0.35,
             )
-        )
-    ref = None
-    if exp == "circle":
-        q_ref = data["circle/hinf/q_ref"]
-        ref = np.array([robot.frame_position(q) for q in q_ref[:: max(1, len(q_ref) // 400)]])
+            for ctrl in loaded.gains
+            if f"{exp}/{ctrl}/q" in keys
+        ]
+        ref = None
+        if exp == "circle":
+            q_ref = data["circle/hinf/q_ref"]
+            step = max(1, len(q_ref) // 400)
+            ref = np.array([robot.frame_position(q) for q in q_ref[::step]])
     return export_animation(
         robot.model,
         robot.visual_model,
@@ -240,6 +242,29 @@ def run_animate(
         out,
         fps=fps,
         reference_path=ref,
-        title=f"rbctrl — {robot.name}: {exp} (H∞ solid, baselines translucent)",
+        title=f"rbctrl — {robot.name}: {exp} (H∞ blue, PD orange, paper green)",
         allowed_roots=robot.mesh_files,
     )
+
+
+def _monte_carlo_tracks(robot, loaded, data, keys) -> list[Track]:
+    """Every Monte Carlo plant as a translucent ghost, one row of robots per controller."""
+    if "monte_carlo/t" not in keys:
+        raise DesignFileError("no Monte Carlo run in these results", value=sorted(keys))
+    t = data["monte_carlo/t"]
+    reach = float(np.linalg.norm(robot.frame_position(robot.neutral()))) or 1.0
+    tracks = []
+    names = [c for c in loaded.gains if f"monte_carlo/{c}/q" in keys]
+    for row, ctrl in enumerate(names):
+        for k, q in enumerate(data[f"monte_carlo/{ctrl}/q"]):
+            tracks.append(
+                Track(
+                    f"{ctrl}-plant{k}",
+                    q,
+                    t,
+                    color=COLORS.get(ctrl, (0.5, 0.5, 0.5)),
+                    opacity=0.3,
+                    offset=(2.5 * reach * row, 0.0, 0.0),
+                )
+            )
+    return tracks
