@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from rbctrl.errors import InvalidInputError, ModelError
 from rbctrl.model import Robot
@@ -238,3 +240,41 @@ def test_branching_tree_needs_tip(tmp_path):
         Robot.from_urdf(path)
     robot = Robot.from_urdf(path, tip="c")
     assert robot.joint_names == ("ja", "jc")
+
+
+PENDULUM = """<robot name="pendulum">
+  <link name="base"/>
+  <joint name="hinge" type="revolute">
+    <parent link="base"/><child link="bob"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="5"/>
+    <dynamics damping="{fv}" friction="{fc}"/>
+  </joint>
+  <link name="bob">
+    <inertial>
+      <origin xyz="{l} 0 0"/><mass value="{m}"/>
+      <inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/>
+    </inertial>
+  </link>
+</robot>"""
+
+
+@settings(max_examples=15, deadline=None)
+@given(
+    m=st.floats(0.05, 20.0),
+    l=st.floats(0.01, 2.0),
+    i=st.floats(0.0, 1.0),
+    fv=st.floats(0.0, 3.0),
+    fc=st.floats(0.0, 3.0),
+    q=st.floats(-3.0, 3.0),
+    v=st.floats(-5.0, 5.0),
+)
+def test_unseen_pendulum_matches_closed_form(tmp_path_factory, m, l, i, fv, fc, q, v):
+    """A generated pendulum URDF gives M = I + m l², g = −m g l cos q and its friction."""
+    path = tmp_path_factory.mktemp("pend") / "pendulum.urdf"
+    path.write_text(PENDULUM.format(m=m, l=l, i=i, fv=fv, fc=fc))
+    robot = Robot.from_urdf(path)
+    assert robot.joint_names == ("hinge",) and robot.tip == "bob"
+    np.testing.assert_allclose(robot.mass_matrix([q]), [[i + m * l * l]], rtol=1e-12)
+    np.testing.assert_allclose(robot.gravity([q]), [-m * 9.81 * l * np.cos(q)], atol=1e-9)
+    h = robot.nonlinear_effects([q], [v])
+    np.testing.assert_allclose(h, [-m * 9.81 * l * np.cos(q) + fv * v + fc * np.sign(v)], atol=1e-9)
