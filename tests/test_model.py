@@ -278,3 +278,17 @@ def test_unseen_pendulum_matches_closed_form(tmp_path_factory, m, l, i, fv, fc, 
     np.testing.assert_allclose(robot.gravity([q]), [-m * 9.81 * l * np.cos(q)], atol=1e-9)
     h = robot.nonlinear_effects([q], [v])
     np.testing.assert_allclose(h, [-m * 9.81 * l * np.cos(q) + fv * v + fc * np.sign(v)], atol=1e-9)
+
+
+def test_massless_moving_body_is_refused(tmp_path):
+    """A moving link without mass makes M singular: ModelError, not a silent model."""
+    text = PENDULUM.format(m=1.0, l=0.5, i=0.0, fv=0, fc=0)
+    extra = (
+        '<joint name="wrist" type="revolute"><parent link="bob"/><child link="ghost"/>'
+        '<axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        '<link name="ghost"/></robot>'
+    )
+    path = tmp_path / "ghost.urdf"
+    path.write_text(text.replace("</robot>", extra))
+    with pytest.raises(ModelError, match="positive definite"):
+        Robot.from_urdf(path)
