@@ -22,7 +22,7 @@ import numpy as np
 
 from rbctrl.errors import InvalidInputError
 
-__all__ = ["PoleRegion", "in_region", "region_blocks"]
+__all__ = ["PoleRegion", "in_region", "region_blocks", "region_terms", "region_violation"]
 
 
 @dataclass(frozen=True)
@@ -94,13 +94,52 @@ def region_blocks(region: PoleRegion, AW: np.ndarray, W: np.ndarray, margin: flo
     return blocks
 
 
-def in_region(poles: np.ndarray, region: PoleRegion, rtol: float = 1e-6) -> bool:
-    """Whether every pole lies in the (closed, slightly enlarged by ``rtol``) region."""
+def region_terms(region: PoleRegion, A: np.ndarray, B: np.ndarray, margin: float = 0.0):
+    """The blocks of :func:`region_blocks` for :math:`A_{cl}W = AW - BZ`, as sums of terms.
+
+    With :math:`R_j = e_j ⊗ I`, the block of (L, M) (m×m) is
+    :math:`\\sum_j \\mathrm{sym}(L^W_j W R_j^T) + \\mathrm{sym}(L^Z_j Z R_j^T)`, sym(Y) = Y + Yᵀ,
+    :math:`L^W_j = \\sum_i (\\tfrac12 L_{ij}\\, e_i ⊗ I + M_{ij}\\, e_i ⊗ A)`,
+    :math:`L^Z_j = -\\sum_i M_{ij}\\, e_i ⊗ B`; the form of ``LmiProgram.add_terms``.
+
+    Returns:
+        Per block, a list of (variable "W" or "Z", L, R, 1).
+    """
+    N = A.shape[0]
+    out = []
+    for Lc, Mc in region.characteristic(margin):
+        m = Lc.shape[0]
+        eye = np.eye(m)
+        terms = []
+        for j in range(m):
+            Rj = np.kron(eye[:, [j]], np.eye(N))
+            LW = sum(
+                np.kron(eye[:, [i]], 0.5 * Lc[i, j] * np.eye(N) + Mc[i, j] * A) for i in range(m)
+            )
+            terms.append(("W", LW, Rj, 1))
+            if np.any(Mc[:, j] != 0):
+                LZ = -sum(np.kron(eye[:, [i]], Mc[i, j] * B) for i in range(m))
+                terms.append(("Z", LZ, Rj, 1))
+        out.append(terms)
+    return out
+
+
+def region_violation(poles: np.ndarray, region: PoleRegion) -> float:
+    """How far the worst pole lies outside the region, relative; ≤ 0 inside.
+
+    The largest of (Re s + α)/σ, (|s| − r)/r and (ζ|s| + Re s)/σ over the poles, with
+    σ = max(1, α, r), so ``in_region(p, region, rtol)`` is ``region_violation(p) <= rtol``.
+    """
     p = np.asarray(poles, dtype=complex).ravel()
     scale = max(1.0, region.alpha, region.radius or 1.0)
-    ok = np.all(p.real <= -region.alpha + rtol * scale)
+    v = (p.real + region.alpha) / scale
     if region.radius is not None:
-        ok &= np.all(np.abs(p) <= region.radius * (1 + rtol))
+        v = np.maximum(v, (np.abs(p) - region.radius) / region.radius)
     if region.damping is not None:
-        ok &= np.all(-p.real >= region.damping * np.abs(p) - rtol * scale)
-    return bool(ok)
+        v = np.maximum(v, (region.damping * np.abs(p) + p.real) / scale)
+    return float(v.max()) if v.size else -np.inf
+
+
+def in_region(poles: np.ndarray, region: PoleRegion, rtol: float = 1e-6) -> bool:
+    """Whether every pole lies in the (closed, slightly enlarged by ``rtol``) region."""
+    return region_violation(poles, region) <= rtol

@@ -35,7 +35,7 @@ import numpy as np
 from rbctrl import _sdp
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import Vertex, error_model
-from rbctrl.regions import PoleRegion, in_region, region_blocks
+from rbctrl.regions import PoleRegion, region_terms, region_violation
 from rbctrl.verification import closed_loop, hinf_norm
 
 __all__ = [
@@ -49,8 +49,12 @@ __all__ = [
 
 BLOWUP_GAIN = 1e4
 REGION_MARGIN = 1e-6
+#: With ``region_vertices="nominal"``, vertex poles may leave the region by this much
+#: (relative, :func:`rbctrl.regions.region_violation`) before the region is imposed at
+#: every vertex instead.
+REGION_RTOL = 1e-3
 LMI_TOL = 1e-7
-FALLBACK = {"CLARABEL": "SCS", "IPM": "CLARABEL", "SCS": None}
+FALLBACK = {"IPM": "CLARABEL", "CLARABEL": "SCS", "SCS": None}
 
 
 class GainBlowupWarning(RuntimeWarning):
@@ -107,6 +111,10 @@ class SynthesisResult:
         hinf_norms: Independent H∞ norm per vertex (Hamiltonian test).
         region, weights, mode: What was asked.
         lmi_margin: Largest normalised eigenvalue over all LMI blocks (≤ 0 is feasible).
+        iterations, attempts: Solver iterations; every "solver:status" tried, in order.
+        region_vertices: Where the region LMIs were imposed ("all" or "nominal").
+        region_violation: Largest relative distance of a vertex pole outside the region
+            (0 when all are inside; see :func:`synthesize`).
     """
 
     K: np.ndarray
@@ -125,6 +133,8 @@ class SynthesisResult:
     lmi_margin: float
     iterations: int = 0
     attempts: tuple[str, ...] = field(default=())
+    region_vertices: str = "all"
+    region_violation: float = 0.0
 
     def to_dict(self) -> dict:
         """JSON-able form (complex poles as [re, im] pairs)."""
@@ -145,6 +155,8 @@ class SynthesisResult:
             "lmi_margin": self.lmi_margin,
             "iterations": self.iterations,
             "attempts": list(self.attempts),
+            "region_vertices": self.region_vertices,
+            "region_violation": self.region_violation,
         }
 
 
@@ -152,7 +164,33 @@ DEFAULT_REGION = PoleRegion()
 DEFAULT_WEIGHTS = Weights()
 
 
-def _build(vertices, region, C, D, k_bound, s_w):
+def _hinf_terms(A, B, C, D):
+    """Eq. (35) after the Schur step, in the term form of ``LmiProgram.add_terms``.
+
+    With E1 = [I; 0], E2 = [0; I]: sym((E1A + E2C) W̃ E1ᵀ) + sym((E2D − E1B) Z̃ E1ᵀ) − μ E2E2ᵀ.
+    """
+    N, p = A.shape[0], C.shape[0]
+    E1 = np.vstack([np.eye(N), np.zeros((p, N))])
+    E2 = np.vstack([np.zeros((N, p)), np.eye(p)])
+    return [
+        ("W", E1 @ A + E2 @ C, E1, 1),
+        ("Z", E2 @ D - E1 @ B, E1, 1),
+        ("mu", -0.5 * E2, E2, p),
+    ]
+
+
+def _region_Bs(vertices, region_vertices: str) -> list[np.ndarray]:
+    """Input matrices B at which the region LMIs are imposed (see :func:`synthesize`)."""
+    if region_vertices == "nominal":
+        return [np.mean([v.B for v in vertices], axis=0)]
+    out: list[np.ndarray] = []
+    for v in vertices:  # the LMIs are affine in B: distinct B's suffice
+        if not any(np.array_equal(v.B, s) for s in out):
+            out.append(v.B)
+    return out
+
+
+def _build(vertices, region, C, D, k_bound, s_w, region_vertices="all"):
     n = vertices[0].n
     N = 2 * n
     p = C.shape[0]
@@ -161,40 +199,30 @@ def _build(vertices, region, C, D, k_bound, s_w):
         variables.append(("t", (1, 1), False))
     prog = _sdp.LmiProgram(variables)
     A = vertices[0].A
-    prog.add("W>0", lambda b: -b["W"])
-    seen_B: list[np.ndarray] = []
+    eye = np.eye(N)
+    prog.add_terms("W>0", np.zeros((N, N)), [("W", -0.5 * eye, eye, 1)])
     for i, v in enumerate(vertices):
-        B, B1 = v.B, v.B1 / s_w
-
-        def hinf(b, B=B, B1=B1):  # Eq. (35) after the Schur step above
-            W, Z, mu = b["W"], b["Z"], b["mu"]
-            Q = A @ W - B @ Z
-            Q = Q + np.swapaxes(Q, 1, 2) + B1 @ B1.T
-            G = C @ W + D @ Z
-            top = np.concatenate([Q, np.swapaxes(G, 1, 2)], axis=2)
-            bot = np.concatenate([G, -mu * np.eye(p)], axis=2)
-            return np.concatenate([top, bot], axis=1)
-
-        prog.add(f"hinf[{i}]", hinf)
-        if region is not None and not any(np.array_equal(B, s) for s in seen_B):
-            seen_B.append(B)
-            for j in range(len(region.characteristic())):
-
-                def reg(b, B=B, j=j):  # Chilali & Gahinet (1996), Thm 2.2
-                    return region_blocks(region, A @ b["W"] - B @ b["Z"], b["W"], REGION_MARGIN)[j]
-
-                prog.add(f"region{j}[{i}]", reg)
+        B1 = np.vstack([v.B1 / s_w, np.zeros((p, n))])
+        prog.add_terms(f"hinf[{i}]", B1 @ B1.T, _hinf_terms(A, v.B, C, D))  # Eq. (35)
+    if region is not None:
+        for i, B in enumerate(_region_Bs(vertices, region_vertices)):
+            # Chilali & Gahinet (1996), Thm 2.2
+            for j, terms in enumerate(region_terms(region, A, B, REGION_MARGIN)):
+                d = terms[0][2].shape[0]
+                prog.add_terms(f"region{j}[{i}]", np.zeros((d, d)), terms)
     if k_bound is not None:
         kb = float(k_bound)
-        prog.add("W>tI", lambda b: b["t"] * np.eye(N) - b["W"])
-
-        def normz(b):  # ‖Z̃‖ ≤ κ t and W̃ ⪰ tI give ‖K‖₂ ≤ κ
-            Z, t = b["Z"], b["t"]
-            top = np.concatenate([kb * t * np.eye(n), Z], axis=2)
-            bot = np.concatenate([np.swapaxes(Z, 1, 2), kb * t * np.eye(N)], axis=2)
-            return -np.concatenate([top, bot], axis=1)
-
-        prog.add("|K|<k", normz)
+        prog.add_terms(
+            "W>tI", np.zeros((N, N)), [("t", 0.5 * eye, eye, N), ("W", -0.5 * eye, eye, 1)]
+        )
+        d = n + N
+        E1, E2 = np.eye(d)[:, :n], np.eye(d)[:, n:]
+        # ‖Z̃‖ ≤ κ t and W̃ ⪰ tI give ‖K‖₂ ≤ κ
+        prog.add_terms(
+            "|K|<k",
+            np.zeros((d, d)),
+            [("t", -0.5 * kb * np.eye(d), np.eye(d), d), ("Z", -E1, E2, 1)],
+        )
     c = np.zeros(prog.nx)
     c[prog.offsets["mu"][0]] = 1.0
     return prog, c
@@ -222,24 +250,38 @@ def synthesize(
     region: PoleRegion | None = DEFAULT_REGION,
     weights: Weights = DEFAULT_WEIGHTS,
     mode: str = "robust",
-    solver: str = "CLARABEL",
+    solver: str = "auto",
     solver_options: dict | None = None,
     k_bound: float | None = None,
     fallback: bool = True,
+    region_vertices: str = "all",
 ) -> SynthesisResult:
     """Minimise γ over the polytope, Eq. (35) with regions; return the verified design.
 
+    Whatever the solver, the answer is re-checked: every LMI block's largest eigenvalue
+    (``lmi_margin``), the independent H∞ norm of every vertex (≤ γ(1 + 1e-4)) and every
+    vertex's closed-loop poles against the region; a solution failing a check counts as a
+    failed attempt and the next solver is tried.
+
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
-        region: LMI pole region imposed at every vertex (``None``: stability only).
+        region: LMI pole region (``None``: stability only).
         weights: Performance output weights (see :class:`Weights`).
         mode: "robust" (the defaults above) or "paper": Eq. (35) literally (C = I, D = 0,
             D1 = 0, no region); warns with :class:`GainBlowupWarning` if max|K| > 1e4.
-        solver: "CLARABEL" (default), "SCS" or "IPM" (rbctrl's experimental interior point).
+        solver: "auto" (default: "IPM" in robust mode, "CLARABEL" in paper mode, whose
+            program has no finite optimum), "IPM" (:mod:`rbctrl._ipm`), "CLARABEL" or "SCS".
         solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``).
         k_bound: Optional bound κ on the spectral norm ‖K‖₂ (conservative: via W̃ ⪰ tI and
             ‖Z̃‖₂ ≤ κt).
-        fallback: Retry with the next solver (Clarabel → SCS with eps 1e-9) on failure.
+        fallback: Retry with the next solver (IPM → Clarabel → SCS with eps 1e-9) on failure.
+        region_vertices: "all" imposes the region LMIs at every distinct B of the vertices
+            (with the common W̃ this certifies the region on the whole polytope: the LMIs
+            are affine in B). "nominal" imposes them at the mean B only (for arms
+            η ≈ I ± 1e-3, so the vertices' poles differ little) and checks every vertex's
+            poles afterwards: a pole outside by at most :data:`REGION_RTOL` (relative) is
+            accepted and reported in ``region_violation``; beyond that the program is
+            re-solved with "all". The H∞ certificate is at every vertex in both cases.
 
     Raises:
         InfeasibleError: The LMIs have no solution for this region, weights and bound.
@@ -250,15 +292,76 @@ def synthesize(
         region, weights, k_bound = None, Weights(rho=0.0), None
     elif mode != "robust":
         raise InvalidInputError(f"mode must be 'robust' or 'paper', got {mode!r}", value=mode)
+    if region_vertices not in ("all", "nominal"):
+        raise InvalidInputError(
+            f"region_vertices must be 'all' or 'nominal', got {region_vertices!r}",
+            value=region_vertices,
+        )
+    if solver == "auto":
+        solver = "CLARABEL" if mode == "paper" else "IPM"
     n = vs[0].n
     C, D = weights.matrices(n)
     s_w = max(float(np.abs(v.B1).max()) for v in vs) or 1.0
+    attempts: list[str] = []
+    try:
+        return _solve(
+            vs,
+            region,
+            weights,
+            mode,
+            solver,
+            solver_options,
+            k_bound,
+            fallback,
+            region_vertices,
+            C,
+            D,
+            s_w,
+            attempts,
+        )
+    except _RegionMissed:
+        attempts.append("region_vertices:nominal->all")
+        return _solve(
+            vs,
+            region,
+            weights,
+            mode,
+            solver,
+            solver_options,
+            k_bound,
+            fallback,
+            "all",
+            C,
+            D,
+            s_w,
+            attempts,
+        )
+
+
+class _RegionMissed(Exception):
+    """A "nominal" design has a vertex pole outside the region by more than REGION_RTOL."""
+
+
+def _solve(
+    vs,
+    region,
+    weights,
+    mode,
+    solver,
+    options,
+    k_bound,
+    fallback,
+    region_vertices,
+    C,
+    D,
+    s_w,
+    attempts,
+):
     t0 = time.perf_counter()
-    prog, c = _build(vs, region, C, D, k_bound, s_w)
+    prog, c = _build(vs, region, C, D, k_bound, s_w, region_vertices)
     compile_time = time.perf_counter() - t0
     asked = f"region={region}, weights={weights}, k_bound={k_bound}"
-    attempts: list[str] = []
-    name, opts, last_err = solver, solver_options, None
+    name, opts, last_err = solver, options, None
     while name is not None:
         try:
             sol = _sdp.solve(prog, c, name, opts)
@@ -275,36 +378,44 @@ def synthesize(
                     weights=weights,
                     k_bound=k_bound,
                 )
-            margin = (
-                float(_sdp.block_margins(prog, sol.x).max())
-                if np.all(np.isfinite(sol.x))
-                else np.inf
-            )
-            ok = sol.status == "optimal" or margin <= LMI_TOL
+            finite = bool(np.all(np.isfinite(sol.x)))
+            margin = float(_sdp.block_margins(prog, sol.x).max()) if finite else np.inf
+            ok = sol.status == "optimal" or (sol.status == "inaccurate" and margin <= LMI_TOL)
             if mode == "paper":
-                ok = ok or np.all(np.isfinite(sol.x))
+                ok = ok or finite
             if ok:
-                return _finish(
-                    prog,
-                    sol,
-                    vs,
-                    region,
-                    weights,
-                    mode,
-                    C,
-                    D,
-                    s_w,
-                    compile_time,
-                    margin,
-                    tuple(attempts),
-                )
-            last_err = f"{name} returned status {sol.raw_status!r}, LMI margin {margin:.2e}"
+                try:
+                    rtol = 1e-6 if region_vertices == "all" else np.inf
+                    res = _finish(prog, sol, vs, region, mode, C, D, s_w, margin, rtol)
+                except SolverError as exc:
+                    last_err = f"{name}: {exc}"
+                    attempts[-1] += ":refused"
+                else:
+                    if res["region_violation"] > REGION_RTOL and region_vertices == "nominal":
+                        raise _RegionMissed
+                    return SynthesisResult(
+                        **res,
+                        vertices=vs,
+                        solver=sol.solver,
+                        status=sol.status,
+                        compile_time=compile_time,
+                        solve_time=sol.solve_time,
+                        region=region,
+                        weights=weights,
+                        mode=mode,
+                        iterations=sol.iterations,
+                        attempts=tuple(attempts),
+                        region_vertices=region_vertices,
+                    )
+            else:
+                last_err = f"{name} returned status {sol.raw_status!r}, LMI margin {margin:.2e}"
         name = FALLBACK.get(name) if fallback else None
         opts = {"eps_abs": 1e-9, "eps_rel": 1e-9} if name == "SCS" else None
     raise SolverError(f"no verified solution for {asked}: {last_err}", attempts=tuple(attempts))
 
 
-def _finish(prog, sol, vs, region, weights, mode, C, D, s_w, compile_time, margin, attempts):
+def _finish(prog, sol, vs, region, mode, C, D, s_w, margin, region_rtol) -> dict:
+    """K, γ and the independent checks (raises SolverError if one fails)."""
     mu_s = float(sol.x[prog.offsets["mu"][0]])
     Wt = prog.value("W", sol.x)
     Zt = prog.value("Z", sol.x)
@@ -312,13 +423,14 @@ def _finish(prog, sol, vs, region, weights, mode, C, D, s_w, compile_time, margi
     gamma = float(np.sqrt(max(mu_s, 0.0)) * s_w)
     poles = np.array([np.linalg.eigvals(v.A - v.B @ K) for v in vs])
     norms = np.array([hinf_norm(*closed_loop(v, K, C, D)) for v in vs])
+    violation = -np.inf if region is None else region_violation(poles, region)
     if mode == "paper":
         if np.abs(K).max() > BLOWUP_GAIN:
             warnings.warn(
                 f"Eq. (35) as written has no finite optimum: max|K| = {np.abs(K).max():.3g} > "
                 f"{BLOWUP_GAIN:g} (γ = {gamma:.3g}); use mode='robust'",
                 GainBlowupWarning,
-                stacklevel=3,
+                stacklevel=4,
             )
     else:
         if not np.all(norms <= gamma * (1 + 1e-4)):
@@ -326,26 +438,17 @@ def _finish(prog, sol, vs, region, weights, mode, C, D, s_w, compile_time, margi
                 f"independent H∞ norm {norms.max():.6g} exceeds the LMI bound γ = {gamma:.6g}",
                 value=float(norms.max()),
             )
-        if region is not None and not all(in_region(p, region) for p in poles):
-            raise SolverError(f"closed-loop poles leave {region}", value=poles)
-    return SynthesisResult(
-        K=K,
-        gamma=gamma,
-        W=Wt / mu_s if mu_s > 0 else Wt,
-        vertices=vs,
-        solver=sol.solver,
-        status=sol.status,
-        compile_time=compile_time,
-        solve_time=sol.solve_time,
-        poles=poles,
-        hinf_norms=norms,
-        region=region,
-        weights=weights,
-        mode=mode,
-        lmi_margin=margin,
-        iterations=sol.iterations,
-        attempts=attempts,
-    )
+        if region is not None and violation > region_rtol:
+            raise SolverError(f"closed-loop poles leave {region} by {violation:.2e}", value=poles)
+    return {
+        "K": K,
+        "gamma": gamma,
+        "W": Wt / mu_s if mu_s > 0 else Wt,
+        "poles": poles,
+        "hinf_norms": norms,
+        "lmi_margin": margin,
+        "region_violation": max(violation, 0.0),
+    }
 
 
 def synthetic_vertices(n: int, n_vertices: int, seed: int | np.random.Generator) -> list[Vertex]:

@@ -9,8 +9,9 @@ import pytest
 
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import error_model
-from rbctrl.regions import PoleRegion, in_region
+from rbctrl.regions import PoleRegion, in_region, region_violation
 from rbctrl.synthesis import (
+    REGION_RTOL,
     GainBlowupWarning,
     Weights,
     benchmark_lmi,
@@ -122,11 +123,13 @@ def test_gain_bound_is_respected():
 
 
 def test_inaccurate_solution_is_refused_or_replaced():
-    """max_iter = 2 fails without fallback; with fallback the accepted result verifies."""
+    """Clarabel with max_iter = 2 fails without fallback; with fallback the result verifies."""
     with pytest.raises(SolverError, match="CLARABEL"):
-        synthesize(PAPER_VERTICES[:1], solver_options={"max_iter": 2}, fallback=False)
+        synthesize(
+            PAPER_VERTICES[:1], solver="CLARABEL", solver_options={"max_iter": 2}, fallback=False
+        )
     try:
-        res = synthesize(PAPER_VERTICES[:1], solver_options={"max_iter": 2})
+        res = synthesize(PAPER_VERTICES[:1], solver="CLARABEL", solver_options={"max_iter": 2})
     except SolverError as exc:
         assert exc.attempts[0] == "CLARABEL:max_iter"
     else:
@@ -134,12 +137,54 @@ def test_inaccurate_solution_is_refused_or_replaced():
         assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
 
 
-def test_ipm_agrees_with_clarabel():
-    """rbctrl's interior-point back-end reaches Clarabel's γ on a small polytope."""
-    vs = synthetic_vertices(2, 4, seed=1)
-    a = synthesize(vs, solver="CLARABEL")
-    b = synthesize(vs, solver="IPM", fallback=False)
+def test_ipm_failure_falls_back_to_clarabel():
+    """The default IPM stopped after 2 iterations is refused and Clarabel's answer returned."""
+    res = synthesize(PAPER_VERTICES, solver_options={"max_iter": 2})
+    assert res.attempts == ("IPM:max_iter", "CLARABEL:optimal") and res.solver == "CLARABEL"
+    assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
+
+
+@pytest.mark.parametrize(
+    ("n", "n_vertices", "seed", "kwargs"),
+    [
+        (2, 4, 1, {}),
+        (3, 6, 2, {"region": PoleRegion(alpha=0.5, radius=30.0, damping=0.3)}),
+        (2, 2, 0, {"region": None}),
+        (2, 3, 4, {"k_bound": 300.0}),
+    ],
+)
+def test_ipm_agrees_with_clarabel(n, n_vertices, seed, kwargs):
+    """rbctrl's interior-point method reaches Clarabel's γ (regions, sector, gain bound)."""
+    vs = synthetic_vertices(n, n_vertices, seed=seed)
+    a = synthesize(vs, solver="CLARABEL", fallback=False, **kwargs)
+    b = synthesize(vs, solver="IPM", fallback=False, **kwargs)
+    assert b.status == "optimal" and b.iterations <= 40
     assert b.gamma == pytest.approx(a.gamma, rel=1e-5)
+
+
+def test_nominal_region_is_checked_at_every_vertex():
+    """region_vertices="nominal" gives the "all" γ up to the region's slack, and reports the
+    vertices' distance to the region, which stays below REGION_RTOL."""
+    vs = synthetic_vertices(3, 8, seed=5)
+    full = synthesize(vs)
+    nom = synthesize(vs, region_vertices="nominal")
+    assert nom.region_vertices == "nominal" and nom.region_violation <= REGION_RTOL
+    assert nom.gamma <= full.gamma * (1 + 1e-6)
+    assert nom.region_violation == max(0.0, region_violation(nom.poles, nom.region))
+
+
+def test_nominal_region_escalates_when_vertices_differ():
+    """With η spread far beyond an arm's (±30 %), "nominal" re-solves with the region at every
+    vertex when a vertex pole leaves the region by more than REGION_RTOL."""
+    rng = np.random.default_rng(3)
+    vs = [
+        error_model(np.eye(2) + rng.uniform(-0.3, 0.3, (2, 2)), np.diag([40.0, 80.0]))
+        for _ in range(4)
+    ]
+    region = PoleRegion(alpha=2.0, radius=20.0)
+    nom = synthesize(vs, region=region, region_vertices="nominal")
+    assert "region_vertices:nominal->all" in nom.attempts
+    assert nom.region_vertices == "all" and in_region(nom.poles, region)
 
 
 def test_input_validation():
