@@ -224,6 +224,7 @@ class LoadedDesign:
     robot: Robot
     gains: dict[str, np.ndarray]
     data: dict
+    path: Path | None = None
 
 
 def load_design(path: str | os.PathLike[str]) -> LoadedDesign:
@@ -263,4 +264,4 @@ def load_design(path: str | os.PathLike[str]) -> LoadedDesign:
                 value=name,
             )
         out[name] = arr
-    return LoadedDesign(robot, out, data)
+    return LoadedDesign(robot, out, data, Path(path).absolute())

@@ -26,10 +26,18 @@ def fresh_seed(seed: int) -> int:
 
 
 def load_robot_and_spec(robot_name, uncertainty=None) -> tuple[Robot, UncertaintySpec]:
-    """The robot and its uncertainty spec (bundled file, given file or default)."""
+    """The robot and its uncertainty spec.
+
+    The spec is the given file, else ``<urdf stem>.uncertainty.toml`` beside the URDF (the
+    bundled RR arm ships Table 1 there), else :func:`rbctrl.uncertainty.default_spec`.
+    """
     robot = robot_name if isinstance(robot_name, Robot) else Robot.from_name(robot_name)
-    if uncertainty is None and not isinstance(robot_name, Robot):
-        uncertainty = locate_robot(robot_name).uncertainty
+    if uncertainty is None:
+        if isinstance(robot_name, Robot):
+            beside = robot.urdf_path.with_suffix(".uncertainty.toml")
+            uncertainty = beside if beside.is_file() else None
+        else:
+            uncertainty = locate_robot(robot_name).uncertainty
     return robot, load_spec(robot, uncertainty)
 
 

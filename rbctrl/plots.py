@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 __all__ = [
     "plot_circle",
@@ -109,6 +110,7 @@ def plot_circle(exp, robot, path) -> Path:
         pol.plot(ang, 1e3 * np.linalg.norm(p - ref, axis=1), lw=0.8, label=name)
     ax.set_xlabel("in-plane axis 1 from the centre [m]")
     ax.set_ylabel("in-plane axis 2 from the centre [m]")
+    ax.xaxis.set_major_locator(MaxNLocator(5))
     ax.set_aspect("equal")
     ax.set_title("Circular workspace path")
     ax.legend(loc="best")

@@ -16,7 +16,7 @@ import numpy as np
 
 from .io import write_atomic
 
-__all__ = ["Section", "matrix_html", "render_report", "write_report"]
+__all__ = ["Section", "matrix_html", "render_report", "table_html", "write_report"]
 
 _STYLE = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;
@@ -63,7 +63,7 @@ class Section:
         return self
 
     def table(self, header: Sequence[str], rows: Sequence[Sequence]) -> Section:
-        """Append a table; floats are printed with 4 significant digits."""
+        """Append a table; floats are printed with 6 significant digits."""
         self.parts.append(table_html(header, rows))
         return self
 
@@ -76,7 +76,7 @@ def _cell(value) -> str:
     if isinstance(value, bool):
         return '<span class="ok">yes</span>' if value else '<span class="bad">no</span>'
     if isinstance(value, (float, np.floating)):
-        return "—" if not np.isfinite(value) else f"{value:.4g}"
+        return "—" if not np.isfinite(value) else f"{value:.6g}"
     return html.escape(str(value))
 
 

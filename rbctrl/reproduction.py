@@ -11,7 +11,8 @@ Two readings reproduce the tables:
   Section 4.1): ξ truncated to [−1, 1].
 * **Table 3** follows from the torque difference of gravity alone, h − ĥ = g(θ; m) − g(θ; m̂)
   at ξ ∈ [−1, 1], *without* the M⁻¹ of Eq. (12) and without friction: its bounds
-  (7.6e-4, 1.78e-4 N·m) are within 5 % and 1 % of Table 3 (7.2e-4, 1.77e-4).
+  (measured 7.05e-4 and 1.78e-4 N·m with 400 × 200 samples; 7.58e-4 at the exact
+  +1σ corner) are within 2–5 % and 1 % of Table 3 (7.216e-4, 1.768e-4).
 
 rbctrl keeps Eq. (15) and Eq. (12) as written by default (they are what the design needs);
 these functions compute the paper's readings for comparison.

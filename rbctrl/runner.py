@@ -118,7 +118,7 @@ def run_simulate(
         )
     results = _results(loaded, exps, seed=seed, quick=quick)
     if out is not None:
-        _write(Path(out), robot, exps, results)
+        _write(Path(out), robot, exps, {**results, "design": str(loaded.path)})
     return SimulationRun(loaded, exps, results)
 
 
@@ -182,7 +182,7 @@ def _write(out: Path, robot, exps: dict, results: dict) -> None:
     buf = io.BytesIO()
     np.savez_compressed(buf, **arrays)
     write_atomic(out / "trajectories.npz", buf.getvalue())
-    write_json(out / "results.json", {**results, "design": str(out / "design.json")})
+    write_json(out / "results.json", results)
 
 
 def run_animate(

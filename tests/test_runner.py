@@ -74,10 +74,10 @@ def test_bad_requests(design_path, tmp_path):
         run_animate(tmp_path, tmp_path / "a.html")
 
 
-def test_animation_from_results(sim_dir, design_path):
-    """The circle is replayed into one HTML file of at most 3 MB with no remote reference."""
+def test_animation_from_results(sim_dir):
+    """The circle is replayed (design found via results.json) into ≤ 3 MB of offline HTML."""
     out = sim_dir / "animation.html"
-    info = run_animate(sim_dir, out, design=design_path)
+    info = run_animate(sim_dir, out)
     html = out.read_text()
     assert info.size_bytes == out.stat().st_size <= 3_000_000
     assert info.n_frames > 10
