@@ -7,7 +7,7 @@ and the change of variables :math:`\\tilde W = μW`, :math:`\\tilde Z = μZ`,
 
 .. math::
     \\begin{bmatrix} A\\tilde W + \\tilde W A^T - B_i\\tilde Z - \\tilde Z^T B_i^T + B_{1i}B_{1i}^T
-    & (C\\tilde W + D\\tilde Z)^T \\\\ C\\tilde W + D\\tilde Z & -μI \\end{bmatrix} \\preceq 0,
+    & (C\\tilde W - D\\tilde Z)^T \\\\ C\\tilde W - D\\tilde Z & -μI \\end{bmatrix} \\preceq 0,
 
 which is Eq. (35) exactly, one block row smaller. We minimise μ = γ²; K = Z̃W̃⁻¹
 (Eq. (36), sign convention u = −Kx, so A_cl = A − BK). The LMI is affine in B and convex
@@ -167,14 +167,15 @@ DEFAULT_WEIGHTS = Weights()
 def _hinf_terms(A, B, C, D):
     """Eq. (35) after the Schur step, in the term form of ``LmiProgram.add_terms``.
 
-    With E1 = [I; 0], E2 = [0; I]: sym((E1A + E2C) W̃ E1ᵀ) + sym((E2D − E1B) Z̃ E1ᵀ) − μ E2E2ᵀ.
+    With E1 = [I; 0], E2 = [0; I]: sym((E1A + E2C) W̃ E1ᵀ) − sym((E2D + E1B) Z̃ E1ᵀ) − μ E2E2ᵀ
+    (the lower block is C W̃ − D Z̃ = (C − DK) W̃, since u = −Kx).
     """
     N, p = A.shape[0], C.shape[0]
     E1 = np.vstack([np.eye(N), np.zeros((p, N))])
     E2 = np.vstack([np.zeros((N, p)), np.eye(p)])
     return [
         ("W", E1 @ A + E2 @ C, E1, 1),
-        ("Z", E2 @ D - E1 @ B, E1, 1),
+        ("Z", -E2 @ D - E1 @ B, E1, 1),
         ("mu", -0.5 * E2, E2, p),
     ]
 

@@ -1,0 +1,174 @@
+"""Cutting planes: grow the polytope by the sampled models that violate the certificate.
+
+A reduced polytope (the PCA box of :mod:`rbctrl.polytope`) need not contain every sampled
+model (η_s, φ_s). The certificate of :func:`rbctrl.synthesis.synthesize` is Eq. (35) with a
+common W; divided by μ it reads, per model, with :math:`A_{cl} = A - B_sK`,
+:math:`C_{cl} = C - DK` and, after a Schur complement on the −I block,
+
+.. math::
+    H_s = A_{cl}W + WA_{cl}^T + γ^{-2} B_{1s}B_{1s}^T + W C_{cl}^T C_{cl} W \\preceq 0,
+
+which implies ‖T_zw‖∞ ≤ γ for that model (bounded real lemma; Boyd et al. (1994), *Linear
+Matrix Inequalities in System and Control Theory*, §7.2.3). Kelley's (1960) cutting-plane
+idea, as in scenario approaches to robust control (Calafiore & Campi 2006): solve on the
+vertices, evaluate H_s at every sample (one batched ``eigvalsh`` of 2n×2n matrices), add
+the most violated samples as vertices and re-solve, until every sample satisfies the LMI
+or a round limit is reached. "Within γ" then holds for the build samples by construction;
+independent fresh samples are certified by :func:`rbctrl.verification.check_samples`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from rbctrl.errors import InvalidInputError
+from rbctrl.polytope import Vertex, error_model
+from rbctrl.synthesis import DEFAULT_WEIGHTS, SynthesisResult, synthesize
+
+__all__ = ["CutSynthesisResult", "lmi_violations", "synthesize_with_cuts"]
+
+#: Relative LMI tolerance below which a sample counts as satisfying the certificate.
+CUT_TOL = 1e-7
+_CHUNK = 4096
+
+
+@dataclass(frozen=True)
+class CutSynthesisResult(SynthesisResult):
+    """A :class:`~rbctrl.synthesis.SynthesisResult` on the vertices plus the cuts.
+
+    Attributes:
+        rounds: Re-solves after the first solve (0: the vertices sufficed).
+        cut_indices: Per round, the indices of the samples added as vertices.
+        sample_fraction: Final share of the given samples with :math:`H_s \\preceq 0`.
+        worst_violation: Final largest relative violation λ_max(H_s)/‖H_s‖ (≤ 0: none).
+        history: Per solve, (vertices, γ, sample_fraction, solve wall time [s]).
+        total_time: Wall time of all solves and checks [s].
+    """
+
+    rounds: int = 0
+    cut_indices: tuple[tuple[int, ...], ...] = ()
+    sample_fraction: float = 1.0
+    worst_violation: float = 0.0
+    history: tuple[tuple[int, float, float, float], ...] = ()
+    total_time: float = 0.0
+
+    def to_dict(self) -> dict:
+        """JSON-able form: the synthesis result's keys plus the cutting-plane record."""
+        out = super().to_dict()
+        out.update(
+            rounds=self.rounds,
+            cut_indices=[list(c) for c in self.cut_indices],
+            sample_fraction=self.sample_fraction,
+            worst_violation=self.worst_violation,
+            history=[list(h) for h in self.history],
+            total_time=self.total_time,
+        )
+        return out
+
+
+def lmi_violations(K, gamma: float, W, eta_samples, phi_samples, weights=DEFAULT_WEIGHTS):
+    """Relative violation λ_max(H_s)/max|λ(H_s)| of the certificate at every sample.
+
+    Args:
+        K: Gain, shape (n, 2n), u = −Kx.
+        gamma: The bound γ of the design.
+        W: The design's W (``SynthesisResult.W``), shape (2n, 2n).
+        eta_samples, phi_samples: η_s and φ_s, shape (N, n, n) each.
+        weights: Object with ``matrices(n) -> (C, D)``.
+
+    Returns:
+        Shape (N,); ≤ 0 where the sample satisfies the LMI with this W.
+    """
+    eta = np.asarray(eta_samples, dtype=float)
+    phi = np.asarray(phi_samples, dtype=float)
+    K, W = np.asarray(K, dtype=float), np.asarray(W, dtype=float)
+    n = K.shape[0]
+    if eta.ndim != 3 or eta.shape != phi.shape or eta.shape[1:] != (n, n):
+        raise InvalidInputError(
+            f"eta/phi samples must have shape (N, {n}, {n}), got {eta.shape} and {phi.shape}",
+            value=(eta.shape, phi.shape),
+        )
+    C, D = weights.matrices(n)
+    CW = (C - D @ K) @ W
+    const = CW.T @ CW
+    KW = K @ W
+    out = np.empty(len(eta))
+    for lo in range(0, len(eta), _CHUNK):
+        e, p = eta[lo : lo + _CHUNK], phi[lo : lo + _CHUNK]
+        AclW = np.broadcast_to(W[n:], (len(e), n, 2 * n)).copy()  # A W = [W_lower; 0]
+        AclW = np.concatenate([AclW, -(e @ KW)], axis=1)  # rows: [W[n:]; −ηKW]
+        H = AclW + np.swapaxes(AclW, 1, 2) + const
+        H[:, n:, n:] += (p @ np.swapaxes(p, 1, 2)) / gamma**2
+        lam = np.linalg.eigvalsh(H)
+        out[lo : lo + _CHUNK] = lam[:, -1] / np.maximum(np.abs(lam).max(axis=1), 1e-300)
+    return out
+
+
+def synthesize_with_cuts(
+    vertices: Sequence[Vertex],
+    eta_samples,
+    phi_samples,
+    *,
+    max_rounds: int = 6,
+    cuts_per_round: int = 4,
+    tol: float = CUT_TOL,
+    **synthesize_kwargs,
+) -> CutSynthesisResult:
+    """Synthesise on the vertices, then add violating samples as vertices and re-solve.
+
+    Args:
+        vertices: Initial vertices (e.g. ``build_polytope(samples).vertices``).
+        eta_samples, phi_samples: The models that built the polytope, shape (N, n, n).
+        max_rounds: Re-solves at most (0: check only).
+        cuts_per_round: Samples added per round, the most violated first.
+        tol: A sample satisfies the LMI when its relative violation is ≤ tol.
+        **synthesize_kwargs: Passed to :func:`rbctrl.synthesis.synthesize` (region,
+            weights, mode, solver, k_bound, region_vertices, ...).
+
+    Returns:
+        The last design, with ``rounds``, ``cut_indices``, ``sample_fraction`` (share of
+        samples satisfying the LMI), ``worst_violation`` and the per-solve ``history``.
+
+    Raises:
+        InvalidInputError: Bad sample shapes or round/cut counts.
+        InfeasibleError, SolverError: As :func:`rbctrl.synthesis.synthesize`.
+    """
+    if int(max_rounds) < 0 or int(cuts_per_round) < 1:
+        raise InvalidInputError(
+            f"need max_rounds >= 0 and cuts_per_round >= 1, got {max_rounds}, {cuts_per_round}",
+            value=(max_rounds, cuts_per_round),
+        )
+    eta = np.asarray(eta_samples, dtype=float)
+    phi = np.asarray(phi_samples, dtype=float)
+    t0 = time.perf_counter()
+    vs = list(vertices)
+    cuts: list[tuple[int, ...]] = []
+    history = []
+    rounds = 0
+    while True:
+        ts = time.perf_counter()
+        res = synthesize(vs, **synthesize_kwargs)
+        viol = lmi_violations(res.K, res.gamma, res.W, eta, phi, res.weights)
+        bad = np.flatnonzero(viol > tol)
+        frac = 1.0 - len(bad) / max(1, len(viol))
+        history.append((len(vs), res.gamma, frac, time.perf_counter() - ts))
+        if len(bad) == 0 or rounds >= max_rounds:
+            break
+        pick = bad[np.argsort(viol[bad])[::-1][:cuts_per_round]]
+        cuts.append(tuple(int(i) for i in pick))
+        vs += [error_model(eta[i], 0.5 * (phi[i] + phi[i].T)) for i in pick]
+        rounds += 1
+    base = {f.name: getattr(res, f.name) for f in fields(SynthesisResult)}
+    return CutSynthesisResult(
+        **base,
+        rounds=rounds,
+        cut_indices=tuple(cuts),
+        sample_fraction=frac,
+        worst_violation=float(viol.max()) if len(viol) else 0.0,
+        history=tuple(history),
+        total_time=time.perf_counter() - t0,
+    )
