@@ -144,7 +144,7 @@ def ipm(prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60) -> tuple[np.
     coords = _coords(prog)
     order = [i for gr in groups for i in gr.members]
     Cv = np.concatenate([-prog.blocks[i][0].ravel() for i in order])
-    A = sp.csr_matrix(np.hstack([prog.blocks[i][1].reshape(nx, -1) for i in order]))
+    A = sp.hstack([sp.csr_matrix(prog.blocks[i][1].reshape(nx, -1)) for i in order]).tocsr()
     AT = A.T.tocsr()
 
     def split(v: np.ndarray) -> list[np.ndarray]:

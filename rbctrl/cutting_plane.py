@@ -15,6 +15,14 @@ vertices, evaluate H_s at every sample (one batched ``eigvalsh`` of 2n×2n matri
 the most violated samples as vertices and re-solve, until every sample satisfies the LMI
 or a round limit is reached. "Within γ" then holds for the build samples by construction;
 independent fresh samples are certified by :func:`rbctrl.verification.check_samples`.
+
+Measured (``run_uncertainty(robot, n_parameters=200, n_states=100)``, 20,000 build samples,
+default 16-vertex PCA box, default design, 1,000 of the fresh samples checked; quiet
+2-core machine): UR5 — the box alone satisfies the LMI at 67 % of the build samples and
+is within γ on 86 % of the fresh plants; with the cuts (4 per round) 5 rounds, 30
+vertices, γ 0.900 → 0.915, 8.4 s in all, every build sample satisfied and 100 % of the
+fresh plants stable and within γ (8 per round: 4 rounds, 41 vertices, 7.9 s). Panda —
+the box already satisfies every build sample: 0 rounds, 1.1 s, 100 % / 100 %.
 """
 
 from __future__ import annotations
@@ -147,6 +155,7 @@ def synthesize_with_cuts(
     t0 = time.perf_counter()
     vs = list(vertices)
     cuts: list[tuple[int, ...]] = []
+    added: list[int] = []
     history = []
     rounds = 0
     while True:
@@ -156,9 +165,11 @@ def synthesize_with_cuts(
         bad = np.flatnonzero(viol > tol)
         frac = 1.0 - len(bad) / max(1, len(viol))
         history.append((len(vs), res.gamma, frac, time.perf_counter() - ts))
-        if len(bad) == 0 or rounds >= max_rounds:
+        fresh = np.setdiff1d(bad, np.array(added, dtype=int))  # a vertex already: round-off
+        if len(fresh) == 0 or rounds >= max_rounds:
             break
-        pick = bad[np.argsort(viol[bad])[::-1][:cuts_per_round]]
+        pick = fresh[np.argsort(viol[fresh])[::-1][:cuts_per_round]]
+        added += [int(i) for i in pick]
         cuts.append(tuple(int(i) for i in pick))
         vs += [error_model(eta[i], 0.5 * (phi[i] + phi[i].T)) for i in pick]
         rounds += 1

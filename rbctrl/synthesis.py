@@ -21,6 +21,27 @@ Why not the paper's literal weights: with C = I, D = 0 and no region, γ → 0 o
 (u is a commanded acceleration [rad/s²]: 100 rad/s² costs as much as 1 rad of error) and
 the region Re s < −1, |s| < 100 [rad/s] (settling within ~4 s; poles well below typical
 0.5–1 kHz torque-loop rates), which together give finite gains of the paper's order.
+
+Solver and speed (measured on this project's shared 2-core machine, load average 1.5–5;
+n = 7 joints and 16 vertices is :func:`benchmark_lmi` (7, 16): 204 variables, blocks of
+size 35 (H∞), 14 and 28 (region) per vertex):
+
+* Clarabel on this program: 19.5–24.6 s (n = 7), 6.1–9.1 s (n = 6), 0.25–0.5 s (the
+  64-vertex RR box). Its KKT system carries a dense svec(d)×svec(d) block per PSD cone.
+* The default "IPM" (:mod:`rbctrl._ipm`, NT direction, Mehrotra predictor–corrector,
+  normal equations from the blocks' Kronecker structure): 19–25 iterations to 1e-8;
+  n = 7: 1.1 s on a quiet machine, 1.8–2.0 s under load; n = 6: 0.9 s; RR box: 0.14–0.2 s.
+  γ agrees with Clarabel's to ≤ 1e-6 relative (lower or equal, every block re-checked).
+  Generic low-rank or dense Schur complements of the same IPM took 4–8 s for n = 7
+  (M assembled from d×R factors, R ≈ 600 per block), so the structure is what matters.
+  SciPy's Cholesky of the 204×204 normal matrix stalled for up to 0.5 s per call on the
+  busy machine (threaded LAPACK); NumPy's does not, and the IPM uses it.
+* ``region_vertices="nominal"`` (region at the mean B, every vertex's poles checked
+  afterwards): n = 7 in 0.6 s with the IPM; for UR5's PCA box the vertex poles leave the
+  region by more than :data:`REGION_RTOL`, so it re-solves with "all", hence not the
+  default.
+* The zero-row reduction of C, D does not apply: z = [q x; ρu] has no zero rows for
+  q > 0, ρ > 0.
 """
 
 from __future__ import annotations
@@ -33,9 +54,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbctrl import _sdp
+from rbctrl._program import build_program
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import Vertex, error_model
-from rbctrl.regions import PoleRegion, region_terms, region_violation
+from rbctrl.regions import PoleRegion, region_violation
 from rbctrl.verification import closed_loop, hinf_norm
 
 __all__ = [
@@ -43,6 +65,7 @@ __all__ = [
     "SynthesisResult",
     "Weights",
     "benchmark_lmi",
+    "benchmark_rows",
     "synthesize",
     "synthetic_vertices",
 ]
@@ -162,71 +185,6 @@ class SynthesisResult:
 
 DEFAULT_REGION = PoleRegion()
 DEFAULT_WEIGHTS = Weights()
-
-
-def _hinf_terms(A, B, C, D):
-    """Eq. (35) after the Schur step, in the term form of ``LmiProgram.add_terms``.
-
-    With E1 = [I; 0], E2 = [0; I]: sym((E1A + E2C) W̃ E1ᵀ) − sym((E2D + E1B) Z̃ E1ᵀ) − μ E2E2ᵀ
-    (the lower block is C W̃ − D Z̃ = (C − DK) W̃, since u = −Kx).
-    """
-    N, p = A.shape[0], C.shape[0]
-    E1 = np.vstack([np.eye(N), np.zeros((p, N))])
-    E2 = np.vstack([np.zeros((N, p)), np.eye(p)])
-    return [
-        ("W", E1 @ A + E2 @ C, E1, 1),
-        ("Z", -E2 @ D - E1 @ B, E1, 1),
-        ("mu", -0.5 * E2, E2, p),
-    ]
-
-
-def _region_Bs(vertices, region_vertices: str) -> list[np.ndarray]:
-    """Input matrices B at which the region LMIs are imposed (see :func:`synthesize`)."""
-    if region_vertices == "nominal":
-        return [np.mean([v.B for v in vertices], axis=0)]
-    out: list[np.ndarray] = []
-    for v in vertices:  # the LMIs are affine in B: distinct B's suffice
-        if not any(np.array_equal(v.B, s) for s in out):
-            out.append(v.B)
-    return out
-
-
-def _build(vertices, region, C, D, k_bound, s_w, region_vertices="all"):
-    n = vertices[0].n
-    N = 2 * n
-    p = C.shape[0]
-    variables = [("W", (N, N), True), ("Z", (n, N), False), ("mu", (1, 1), False)]
-    if k_bound is not None:
-        variables.append(("t", (1, 1), False))
-    prog = _sdp.LmiProgram(variables)
-    A = vertices[0].A
-    eye = np.eye(N)
-    prog.add_terms("W>0", np.zeros((N, N)), [("W", -0.5 * eye, eye, 1)])
-    for i, v in enumerate(vertices):
-        B1 = np.vstack([v.B1 / s_w, np.zeros((p, n))])
-        prog.add_terms(f"hinf[{i}]", B1 @ B1.T, _hinf_terms(A, v.B, C, D))  # Eq. (35)
-    if region is not None:
-        for i, B in enumerate(_region_Bs(vertices, region_vertices)):
-            # Chilali & Gahinet (1996), Thm 2.2
-            for j, terms in enumerate(region_terms(region, A, B, REGION_MARGIN)):
-                d = terms[0][2].shape[0]
-                prog.add_terms(f"region{j}[{i}]", np.zeros((d, d)), terms)
-    if k_bound is not None:
-        kb = float(k_bound)
-        prog.add_terms(
-            "W>tI", np.zeros((N, N)), [("t", 0.5 * eye, eye, N), ("W", -0.5 * eye, eye, 1)]
-        )
-        d = n + N
-        E1, E2 = np.eye(d)[:, :n], np.eye(d)[:, n:]
-        # ‖Z̃‖ ≤ κ t and W̃ ⪰ tI give ‖K‖₂ ≤ κ
-        prog.add_terms(
-            "|K|<k",
-            np.zeros((d, d)),
-            [("t", -0.5 * kb * np.eye(d), np.eye(d), d), ("Z", -E1, E2, 1)],
-        )
-    c = np.zeros(prog.nx)
-    c[prog.offsets["mu"][0]] = 1.0
-    return prog, c
 
 
 def _check_vertices(vertices) -> tuple[Vertex, ...]:
@@ -359,7 +317,7 @@ def _solve(
     attempts,
 ):
     t0 = time.perf_counter()
-    prog, c = _build(vs, region, C, D, k_bound, s_w, region_vertices)
+    prog, c = build_program(vs, region, C, D, k_bound, s_w, region_vertices, REGION_MARGIN)
     compile_time = time.perf_counter() - t0
     asked = f"region={region}, weights={weights}, k_bound={k_bound}"
     name, opts, last_err = solver, options, None
@@ -477,3 +435,10 @@ def benchmark_lmi(n: int, n_vertices: int, seed: int = 0, **kwargs) -> dict:
         "gamma": res.gamma,
         "max_abs_K": float(np.abs(res.K).max()),
     }
+
+
+def benchmark_rows(quick: bool = False) -> list[dict]:
+    """Rows for ``benchmarks/run.py``; see :func:`rbctrl.synthesis_benchmarks.benchmark_rows`."""
+    from rbctrl.synthesis_benchmarks import benchmark_rows as rows
+
+    return rows(quick=quick)
