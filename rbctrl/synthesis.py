@@ -40,6 +40,9 @@ size 35 (H∞), 14 and 28 (region) per vertex):
   afterwards): n = 7 in 0.6 s with the IPM; for UR5's PCA box the vertex poles leave the
   region by more than :data:`REGION_RTOL`, so it re-solves with "all", hence not the
   default.
+* Clarabel settings (n = 6, 16 vertices, 8.5 s, 26 iterations): tol_gap_abs/rel and
+  tol_feas 1e-7 → 8.8 s, 24 iterations (no gain); presolve and chordal decomposition off
+  → 12.0 s; region at the nominal B only → 34 s (slower, not faster). Kept at defaults.
 * The zero-row reduction of C, D does not apply: z = [q x; ρu] has no zero rows for
   q > 0, ρ > 0.
 """
