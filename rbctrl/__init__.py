@@ -15,6 +15,7 @@ __version__ = "0.1.0"
 from .animation import ExportInfo, Track, export_animation, render_html
 from .baselines import PAPER_K, closed_loop_gamma, pd_gain
 from .controller import ComputedTorque, closed_loop_poles
+from .cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from .design import Design, LoadedDesign, load_design, run_design
 from .errors import (
     DesignFileError,
@@ -36,7 +37,7 @@ from .experiments import claims, run_circle, run_disturbance, run_monte_carlo, r
 from .model import Robot
 from .pipeline import UncertaintyResult, run_uncertainty
 from .polytope import Polytope, Vertex, build_polytope, coverage, error_model
-from .regions import PoleRegion
+from .regions import PoleRegion, region_violation
 from .runner import run_animate, run_simulate
 from .sampling import ErrorModelSamples, sample_error_models
 from .simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
@@ -48,6 +49,7 @@ from .verification import SampleCheck, check_samples, hinf_norm
 __all__ = [
     "PAPER_K",
     "ComputedTorque",
+    "CutSynthesisResult",
     "Design",
     "DesignFileError",
     "DivergenceError",
@@ -94,8 +96,10 @@ __all__ = [
     "export_animation",
     "hinf_norm",
     "load_design",
+    "lmi_violations",
     "load_spec",
     "pd_gain",
+    "region_violation",
     "render_html",
     "run_animate",
     "run_circle",
@@ -108,5 +112,6 @@ __all__ = [
     "sample_error_models",
     "simulate",
     "synthesize",
+    "synthesize_with_cuts",
     "validate_urdf",
 ]

@@ -16,6 +16,7 @@ import numpy as np
 
 from . import __version__
 from .baselines import PAPER_K, closed_loop_gamma, pd_gain
+from .cutting_plane import synthesize_with_cuts
 from .errors import DesignFileError
 from .io import read_json, write_json
 from .model import Robot
@@ -88,10 +89,13 @@ class Design:
             "polytope": {
                 "method": self.polytope.method,
                 "description": self.polytope.description,
+                # The vertices the LMI certifies: the polytope's plus any cutting-plane cuts.
                 "vertices": [
-                    {"A": v.A, "B": v.B, "B1": v.B1, "C": C, "D": D, "D1": D1}
-                    for v in self.polytope.vertices
+                    {"A": v.A, "B": v.B, "B1": v.B1, "C": C, "D": D, "D1": D1} for v in res.vertices
                 ],
+                "n_polytope_vertices": len(self.polytope.vertices),
+                "cut_rounds": getattr(res, "rounds", 0),
+                "build_samples_satisfying_lmi": getattr(res, "sample_fraction", None),
                 "coverage": self.coverage,
             },
             "controller": {
@@ -133,7 +137,12 @@ class Design:
             k_text = str(np.round(res.K, 4))
         lines = [
             f"robot {self.robot.name} ({self.robot.nv} joints), polytope {self.polytope.method}"
-            f" with {len(self.polytope.vertices)} vertices, coverage {100 * self.coverage:.1f} %",
+            f" with {len(self.polytope.vertices)} vertices, coverage {100 * self.coverage:.1f} %"
+            + (
+                f"; {res.rounds} cutting-plane rounds -> {len(res.vertices)} vertices"
+                if getattr(res, "rounds", 0)
+                else ""
+            ),
             f"gamma = {res.gamma:.4g}  ({res.solver}, {res.status}, solve {res.solve_time:.2f} s)",
             f"K (u = -K x) =\n{k_text}",
             f"closed-loop poles over the vertices: Re in [{poles.real.min():.4g}, "
@@ -192,15 +201,16 @@ def run_design(
     poly = build_polytope(unc.samples, method)
     cov = coverage(poly, unc.fresh)
     weights = DEFAULT_WEIGHTS if rho is None else Weights(rho=rho)
+    kwargs = {"region": _region(alpha, radius, damping), "weights": weights}
     with warnings.catch_warnings():
         if not verbose:
             warnings.simplefilter("ignore")
-        result = synthesize(
-            poly.vertices,
-            region=_region(alpha, radius, damping),
-            weights=weights,
-            mode="paper" if paper else "robust",
-        )
+        if paper:
+            result = synthesize(poly.vertices, mode="paper", **kwargs)
+        else:
+            # Cutting planes: build samples outside the polytope that violate the LMI
+            # become vertices (none for a box, which contains every sample).
+            result = synthesize_with_cuts(poly.vertices, unc.samples.eta, unc.samples.phi, **kwargs)
     step = max(1, len(unc.fresh.eta) // N_CERTIFY)
     check = check_samples(
         result.K, result.gamma, unc.fresh.eta[::step], unc.fresh.phi[::step], result.weights
@@ -210,7 +220,7 @@ def run_design(
     if n == 2:
         baselines["paper"] = {"K": np.array(PAPER_K)}
     for b in baselines.values():
-        b["gamma"] = closed_loop_gamma(b["K"], poly.vertices, result.weights)
+        b["gamma"] = closed_loop_gamma(b["K"], result.vertices, result.weights)
     design = Design(unc, poly, cov, result, check, baselines)
     if out is not None:
         write_json(out, design.to_dict())
