@@ -147,6 +147,33 @@ def _factors(robot, spec: UncertaintySpec, xi: np.ndarray):
     return scale, viscous, coulomb
 
 
+def _draws(robot, spec, n_parameters, n_states, seed, truncate=None):
+    """Checked counts, then ξ, the states and the per-sample factors, and empty outputs."""
+    _check_counts(n_parameters, n_states, robot.nv)
+    xi = draw_parameters(spec, n_parameters, seed, truncate=truncate)
+    q, v = draw_states(robot, spec, n_states, seed)
+    n = robot.nv
+    out = (
+        np.empty((n_states, n_parameters, n, n)),
+        np.empty((n_states, n_parameters, n)),
+        np.empty((n_states, n_parameters, n, n)),
+    )
+    return xi, q, v, _factors(robot, spec, xi), out
+
+
+def _pack(eta, lam, phi, q, v, xi, seed) -> ErrorModelSamples:
+    n = eta.shape[-1]
+    return ErrorModelSamples(
+        eta=eta.reshape(-1, n, n),
+        lam=lam.reshape(-1, n),
+        phi=phi.reshape(-1, n, n),
+        q=q,
+        v=v,
+        xi=xi,
+        seed=seed,
+    )
+
+
 def link_dynamics(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Each massive link's share of M(q) and of C(q, q̇)q̇ + g(q).
 
@@ -201,14 +228,10 @@ def sample_error_models(
         truncate: Truncate ξ to [−c, c] (see :func:`draw_parameters`).
         progress: Called as ``progress(done_states, n_states)``.
     """
-    _check_counts(n_parameters, n_states, robot.nv)
-    xi = draw_parameters(spec, n_parameters, seed, truncate=truncate)
-    q, v = draw_states(robot, spec, n_states, seed)
-    scale, viscous, coulomb = _factors(robot, spec, xi)
+    xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
+        robot, spec, n_parameters, n_states, seed, truncate
+    )
     n, N = robot.nv, n_parameters
-    eta = np.empty((n_states, N, n, n))
-    lam = np.empty((n_states, N, n))
-    phi = np.empty((n_states, N, n, n))
     chunk = max(1, min(n_states, 2_000_000 // max(1, N * n * n)))
     for start in range(0, n_states, chunk):
         sl = slice(start, min(start + chunk, n_states))
@@ -232,31 +255,18 @@ def sample_error_models(
         lam[sl] = np.einsum("skij,skj->ski", inv, dh)
         if progress is not None:
             progress(sl.stop, n_states)
-    return ErrorModelSamples(
-        eta=eta.reshape(-1, n, n),
-        lam=lam.reshape(-1, n),
-        phi=phi.reshape(-1, n, n),
-        q=q,
-        v=v,
-        xi=xi,
-        seed=seed,
-    )
+    return _pack(eta, lam, phi, q, v, xi, seed)
 
 
 def sample_error_models_naive(
     robot, spec: UncertaintySpec, n_parameters: int, n_states: int, *, seed: int = 0
 ) -> ErrorModelSamples:
     """Reference loop: a perturbed copy per sample, CRBA and RNEA per state (slow)."""
-    _check_counts(n_parameters, n_states, robot.nv)
-    xi = draw_parameters(spec, n_parameters, seed)
-    q, v = draw_states(robot, spec, n_states, seed)
-    scale, viscous, coulomb = _factors(robot, spec, xi)
+    xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
+        robot, spec, n_parameters, n_states, seed
+    )
     links = [lp.link for lp in robot.links]
-    n = robot.nv
     nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
-    eta = np.empty((n_states, n_parameters, n, n))
-    lam = np.empty((n_states, n_parameters, n))
-    phi = np.empty((n_states, n_parameters, n, n))
     for k in range(n_parameters):
         plant = robot.perturbed(
             mass_scale=dict(zip(links, scale[k])),
@@ -274,12 +284,4 @@ def sample_error_models_naive(
             phi[s, k] = inv
             eta[s, k] = inv @ M_hat
             lam[s, k] = inv @ (h - h_hat)
-    return ErrorModelSamples(
-        eta=eta.reshape(-1, n, n),
-        lam=lam.reshape(-1, n),
-        phi=phi.reshape(-1, n, n),
-        q=q,
-        v=v,
-        xi=xi,
-        seed=seed,
-    )
+    return _pack(eta, lam, phi, q, v, xi, seed)
