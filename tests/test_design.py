@@ -105,3 +105,14 @@ def test_load_design_refuses_bad_files(rr_design, tmp_path):
     (tmp_path / "junk.json").write_text("{not json")
     with pytest.raises(DesignFileError):
         load_design(tmp_path / "junk.json")
+
+
+@pytest.mark.slow
+def test_six_joint_arm_designs_and_certifies():
+    """Unitree's Z1 (6 joints, no other test designs it) certifies on 1000 fresh plants."""
+    unc = run_uncertainty("z1", n_parameters=200, n_states=50, seed=0)
+    design = run_design(unc.robot, unc=unc)
+    assert design.robot.nv == 6
+    assert np.abs(design.result.K).max() <= 1e4
+    assert np.max(design.result.hinf_norms) <= design.result.gamma * (1 + 1e-4)
+    assert design.check.n == 1000 and design.certified()
