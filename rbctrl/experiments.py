@@ -27,12 +27,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .campaign import PlantSpec, run_campaign, sample_mass_plants
-from .controller import ComputedTorque, check_gains
-from .errors import InvalidInputError
+from .experiment_setup import (
+    build_controllers,
+    default_circle,
+    jsonable,
+    start_configuration,
+    start_or,
+    step_goal,
+)
 from .metrics import Metrics, compute_metrics
+from .montecarlo import MonteCarloResult, run_monte_carlo
 from .simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
-from .trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
+from .trajectories import Hold, JointStep, circle_trajectory
 
 __all__ = [
     "CIRCLE_NOISE",
@@ -65,94 +71,25 @@ class ExperimentResult:
         """``{"experiment", "settings", "metrics": {controller: {...}}}``."""
         return {
             "experiment": self.name,
-            "settings": _jsonable(self.settings),
+            "settings": jsonable(self.settings),
             "metrics": {k: m.to_dict() for k, m in self.metrics.items()},
         }
 
 
-@dataclass(frozen=True)
-class MonteCarloResult:
-    """Step responses of many plants, per controller (q: (plants, samples, nv) [rad])."""
+def _experiment(name, robot, gains, traj, settings, opts, *, metric_kw=None, rest_at=None, **kw):
+    """Run every controller of ``gains`` on the same plant along ``traj`` and score it.
 
-    t: np.ndarray
-    q: Mapping[str, np.ndarray]
-    q_ref: np.ndarray
-    masses: tuple[dict, ...]
-    metrics: Mapping[str, dict]
-    settings: Mapping[str, object] = field(default_factory=dict)
-    name: str = "monte_carlo"
-
-    def to_dict(self) -> dict:
-        return {
-            "experiment": self.name,
-            "settings": _jsonable(self.settings),
-            "metrics": _jsonable(self.metrics),
-        }
-
-
-def _jsonable(x):
-    if isinstance(x, Mapping):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, np.ndarray | list | tuple):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.generic | float | int):
-        x = float(x) if not isinstance(x, bool) else x
-        return x if not isinstance(x, float) or np.isfinite(x) else None
-    return x if x is None or isinstance(x, str | bool) else str(x)
-
-
-def _controllers(robot, gains, saturate: bool) -> dict[str, ComputedTorque]:
-    if not isinstance(gains, Mapping) or not gains:
-        raise InvalidInputError("gains must be a non-empty mapping name → K")
-    return {
-        str(name): ComputedTorque(robot, check_gains(K, robot.nv), saturate=saturate, name=name)
-        for name, K in gains.items()
-    }
-
-
-def start_configuration(robot) -> np.ndarray:
-    """θ₀ of the experiments (see the module docstring), shape (nq,)."""
-    if planar_rr(robot) is not None:
-        return robot.neutral()
-    rng = np.random.default_rng(0)
-    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.inf)
-    hi = np.where(np.isfinite(robot.upper), robot.upper, np.inf)
-    best, best_s = robot.neutral(), -1.0
-    for k in range(65):
-        dq = np.zeros(robot.nv) if k == 0 else rng.uniform(-1.5, 1.5, robot.nv)
-        q = robot.integrate(robot.neutral(), dq)
-        if robot.nq == robot.nv:
-            q = np.clip(q, lo, hi)
-        s = np.linalg.svd(robot.frame_jacobian(q), compute_uv=False)[-1]
-        if s > best_s:
-            best, best_s = q, s
-    return best
-
-
-def step_goal(robot, q0) -> np.ndarray:
-    """θ₀ + [π/60, π/36, π/60, …]: the paper's step on every joint [rad]."""
-    pattern = np.resize([np.pi / 60, np.pi / 36], robot.nv)
-    return robot.integrate(q0, pattern)
-
-
-def default_circle(robot, q0, *, period: float = 4.0) -> Circle:
-    """The workspace circle of the experiments (see the module docstring)."""
-    arm = planar_rr(robot)
-    if arm is not None:
-        reach = arm.l1 + arm.l2
-        centre = arm.origin + 0.6 * reach * arm.axis1
-        return Circle(centre, arm.axis1, arm.axis2, 0.2 * reach, period)
-    p = robot.frame_position(q0)
-    radial = np.array([p[0], p[1], 0.0])
-    a1 = np.cross([0.0, 0.0, 1.0], radial) if np.linalg.norm(radial) > 1e-6 else [1.0, 0, 0]
-    a1 = np.asarray(a1) / np.linalg.norm(a1)
-    return Circle(p - 0.1 * a1, a1, [0.0, 0.0, 1.0], 0.1, period)
-
-
-def _run_all(name, robot, ctrls, plant, traj, metric_kw, settings, **sim_kw):
+    ``opts`` holds the options every experiment shares (``plant`` — default ``robot`` —,
+    ``saturate``, ``dt``, ``noise``, ``seed``, ``friction``); ``rest_at`` starts the plant
+    at rest at that θ₀ [rad]; ``kw`` goes on to :func:`simulate`.
+    """
+    opts = dict(opts)
+    plant, ctrls = opts.pop("plant"), build_controllers(robot, gains, opts.pop("saturate"))
     plant = robot if plant is None else plant
-    runs = {k: simulate(plant, c, traj, **sim_kw) for k, c in ctrls.items()}
-    mets = {k: compute_metrics(r, robot, **metric_kw) for k, r in runs.items()}
+    if rest_at is not None:
+        kw.update(q0=rest_at, v0=np.zeros(robot.nv))
+    runs = {k: simulate(plant, c, traj, **opts, **kw) for k, c in ctrls.items()}
+    mets = {k: compute_metrics(r, robot, **(metric_kw or {})) for k, r in runs.items()}
     return ExperimentResult(name, runs, mets, settings)
 
 
@@ -171,7 +108,8 @@ def run_step(
     friction="stick_slip",
 ) -> ExperimentResult:
     """Step response (Fig. 3): at rest at θ₀, θᵈ jumps to ``goal`` at t = 0."""
-    q0 = start_configuration(robot) if q0 is None else np.asarray(q0, float)
+    opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
+    q0 = start_or(robot, q0)
     goal = step_goal(robot, q0) if goal is None else np.asarray(goal, float)
     settings = {
         "q0": q0,
@@ -181,21 +119,9 @@ def run_step(
         "noise": noise is not None,
         "friction": friction,
     }
-    return _run_all(
-        "step",
-        robot,
-        _controllers(robot, gains, saturate),
-        plant,
-        JointStep(q0, goal),
-        {"step": (q0, goal)},
-        settings,
-        duration=duration,
-        dt=dt,
-        q0=q0,
-        v0=np.zeros(robot.nv),
-        noise=noise,
-        seed=seed,
-        friction=friction,
+    traj, step = JointStep(q0, goal), {"step": (q0, goal)}
+    return _experiment(
+        "step", robot, gains, traj, settings, opts, metric_kw=step, rest_at=q0, duration=duration
     )
 
 
@@ -214,7 +140,8 @@ def run_circle(
     friction="stick_slip",
 ) -> ExperimentResult:
     """Circular workspace path (Fig. 4): joint and workspace tracking errors."""
-    q0 = start_configuration(robot) if q0 is None else np.asarray(q0, float)
+    opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
+    q0 = start_or(robot, q0)
     circle = default_circle(robot, q0) if circle is None else circle
     duration = turns * circle.period
     t = np.arange(round(duration / dt) + 1) * dt
@@ -231,20 +158,7 @@ def run_circle(
         "friction": friction,
         "noise": None if noise is None else [noise.sigma_q, noise.sigma_v],
     }
-    return _run_all(
-        "circle",
-        robot,
-        _controllers(robot, gains, saturate),
-        plant,
-        traj,
-        {},
-        settings,
-        duration=duration,
-        dt=dt,
-        noise=noise,
-        seed=seed,
-        friction=friction,
-    )
+    return _experiment("circle", robot, gains, traj, settings, opts, duration=duration)
 
 
 def run_disturbance(
@@ -263,7 +177,8 @@ def run_disturbance(
     friction="stick_slip",
 ) -> ExperimentResult:
     """Disturbance rejection (Figs. 5, 6): at rest at θ₀, τ_d from ``t_on`` [s]."""
-    q0 = start_configuration(robot) if q0 is None else np.asarray(q0, float)
+    opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
+    q0 = start_or(robot, q0)
     mag = np.ones(robot.nv) if magnitude is None else np.asarray(magnitude, float)
     settings = {
         "q0": q0,
@@ -273,131 +188,18 @@ def run_disturbance(
         "dt_s": dt,
         "friction": friction,
     }
-    return _run_all(
+    tau_d = StepDisturbance(mag, t_on)
+    return _experiment(
         "disturbance",
         robot,
-        _controllers(robot, gains, saturate),
-        plant,
+        gains,
         Hold(q0),
-        {},
         settings,
+        opts,
+        rest_at=q0,
         duration=duration,
-        dt=dt,
-        q0=q0,
-        v0=np.zeros(robot.nv),
-        disturbance=StepDisturbance(mag, t_on),
-        noise=noise,
-        seed=seed,
-        friction=friction,
+        disturbance=tau_d,
     )
-
-
-def _mc_task(job: dict) -> dict:
-    """One Monte Carlo plant: step responses of every controller (module-level)."""
-    robot, plant = job["nominal"].build(), job["plant"].build()
-    out = {}
-    for name, K in job["gains"].items():
-        ctrl = ComputedTorque(robot, np.asarray(K), saturate=job["saturate"], name=name)
-        res = simulate(
-            plant,
-            ctrl,
-            JointStep(job["q0"], job["goal"]),
-            duration=job["duration"],
-            dt=job["dt"],
-            q0=job["q0"],
-            v0=np.zeros(robot.nv),
-            seed=job["seed"],
-            friction=job["friction"],
-        )
-        met = compute_metrics(res, step=(job["q0"], job["goal"]))
-        out[name] = (res.q[:: job["keep_every"]].copy(), met.to_dict())
-    return out
-
-
-def run_monte_carlo(
-    robot,
-    gains,
-    *,
-    n_plants=20,
-    spread=0.01,
-    distribution="normal",
-    seed=0,
-    q0=None,
-    goal=None,
-    duration=5.0,
-    dt=1e-3,
-    keep_every=10,
-    executor=None,
-    max_workers=None,
-    chunksize=1,
-    progress=False,
-    saturate=False,
-    friction="stick_slip",
-) -> MonteCarloResult:
-    """Step responses of ``n_plants`` mass-perturbed plants (Fig. 7), on an executor."""
-    q0 = start_configuration(robot) if q0 is None else np.asarray(q0, float)
-    goal = step_goal(robot, q0) if goal is None else np.asarray(goal, float)
-    names = list(_controllers(robot, gains, saturate))
-    specs, seeds = sample_mass_plants(
-        robot, n_plants, spread=spread, distribution=distribution, seed=seed
-    )
-    base = PlantSpec.of(robot)
-    gl = {str(k): np.asarray(v, float).tolist() for k, v in gains.items()}
-    jobs = [
-        dict(
-            nominal=base,
-            plant=s,
-            gains=gl,
-            q0=q0,
-            goal=goal,
-            duration=duration,
-            dt=dt,
-            seed=sd,
-            keep_every=int(keep_every),
-            saturate=saturate,
-            friction=friction,
-        )
-        for s, sd in zip(specs, seeds)
-    ]
-    out = run_campaign(
-        _mc_task,
-        jobs,
-        executor=executor,
-        max_workers=max_workers,
-        chunksize=chunksize,
-        progress=progress,
-        label="monte carlo",
-    )
-    t = (np.arange(round(duration / dt) + 1) * dt)[::keep_every]
-    q = {n: np.stack([o[n][0] for o in out]) for n in names}
-    metrics = {}
-    for n in names:
-        std = q[n].std(axis=0)
-        per = [o[n][1] for o in out]
-        metrics[n] = {
-            "dispersion_std_max_rad": float(std.max()),
-            "dispersion_spread_max_rad": float((q[n].max(0) - q[n].min(0)).max()),
-            "final_std_rad": std[-1].tolist(),
-            "rms_error_mean_rad": float(np.mean([p["rms_error"] for p in per])),
-            "settling_time_max_s": max((p["settling_time"] or np.inf) for p in per),
-            # Per joint, worst (or mean, for RMS) over the plants.
-            "rms_error": np.mean([p["rms_error_per_joint"] for p in per], axis=0).tolist(),
-            "max_error": np.max([p["max_error_per_joint"] for p in per], axis=0).tolist(),
-            "peak_torque": float(max(p["peak_torque"] for p in per)),
-        }
-    settings = {
-        "n_plants": n_plants,
-        "spread": spread,
-        "distribution": distribution,
-        "seed": seed,
-        "q0": q0,
-        "goal": goal,
-        "duration_s": duration,
-        "dt_s": dt,
-    }
-    masses = tuple(dict(s.mass_scale) for s in specs)
-    q_ref = np.tile(goal, (t.size, 1))
-    return MonteCarloResult(t, q, q_ref, masses, metrics, settings)
 
 
 def claims(*, circle=None, disturbance=None, monte_carlo=None, hinf="hinf", pd="pd") -> dict:

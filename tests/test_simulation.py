@@ -1,4 +1,8 @@
-"""Tests of rbctrl.simulation: ZOH + RK4 closed loop, stick-slip, noise, bad input."""
+"""Tests of rbctrl.simulation: ZOH + RK4 closed loop, stick-slip, noise, bad input.
+
+The plant step is tested in test_plant.py, the two loops against each other in
+test_control_loop.py.
+"""
 
 import numpy as np
 import pytest
@@ -12,7 +16,6 @@ from rbctrl.model import Robot
 from rbctrl.simulation import (
     SensorNoise,
     StepDisturbance,
-    _Plant,
     benchmark_simulation,
     simulate,
 )
@@ -63,24 +66,6 @@ def test_rk4_converges_with_fourth_order(rr_smooth, circle_traj):
     assert 12 < e1 / e2 < 22
 
 
-def test_frictionless_passive_plant_conserves_energy(rr):
-    """Without friction or torque the RK4 plant conserves kinetic + potential energy."""
-    free = rr.perturbed(damping={"joint1": 0, "joint2": 0}, friction={"joint1": 0, "joint2": 0})
-    plant = _Plant(free, "stick_slip", 1e-4)
-    import pinocchio as pin
-
-    def energy(q, v):
-        return 0.5 * v @ free.mass_matrix(q) @ v + pin.computePotentialEnergy(
-            free.model, free.data, q
-        )
-
-    q, v = np.array([0.4, 0.3]), np.array([1.0, -2.0])
-    e0 = energy(q, v)
-    for _ in range(1000):
-        q, v = plant.step(q, v, np.zeros(2), 1e-3)
-    assert abs(energy(q, v) - e0) < 1e-6 * abs(e0) + 1e-9
-
-
 @pytest.mark.parametrize("fast", [True, False])
 def test_stick_slip_holds_below_and_moves_above_coulomb(rr, fast):
     """At rest a torque below F_c leaves the arm at rest; above F_c it moves."""
@@ -93,15 +78,6 @@ def test_stick_slip_holds_below_and_moves_above_coulomb(rr, fast):
     assert np.all(np.abs(above.q[-1] - q0) > 1e-3)
     sign_model = simulate(rr, ctrl, Hold(q0), disturbance=0.9 * rr.coulomb, friction="sign", **kw)
     assert np.any(np.abs(sign_model.q[-1] - q0) > 1e-4)
-
-
-def test_scalar_loop_equals_generic_loop(rr, circle_traj):
-    """The unrolled two-joint loop reproduces the numpy reference loop."""
-    ctrl = ComputedTorque(rr, PAPER_K)
-    kw = dict(duration=0.5, noise=SensorNoise(), seed=3, disturbance=StepDisturbance([1, 1]))
-    a = simulate(rr, ctrl, circle_traj, fast=True, **kw)
-    b = simulate(rr, ctrl, circle_traj, fast=False, **kw)
-    assert np.allclose(a.q, b.q, atol=1e-9) and np.allclose(a.tau, b.tau, atol=1e-6)
 
 
 def test_same_seed_same_numbers(rr, circle_traj):
@@ -152,3 +128,12 @@ def test_benchmark_reports_ratios():
     """benchmark_simulation reports a positive realtime factor and floor ratio ≥ 1."""
     out = benchmark_simulation(duration=0.2, repeats=1)
     assert out["sim_rr_realtime_factor"] > 0 and out["pinocchio_floor_ratio"] >= 1.0
+
+
+def test_step_disturbance_is_on_exactly_in_its_window():
+    """τ_d(t) equals the magnitude for t_on ≤ t < t_off and 0 elsewhere; t_off ≤ t_on fails."""
+    d = StepDisturbance([1.0, -2.0], t_on=0.1, t_off=0.3)
+    out = d(np.array([0.0, 0.1, 0.2, 0.3]))
+    assert np.array_equal(out, [[0, 0], [1, -2], [1, -2], [0, 0]])
+    with pytest.raises(InvalidInputError):
+        StepDisturbance([1.0], t_on=0.2, t_off=0.2)

@@ -1,0 +1,152 @@
+"""The Monte Carlo experiment of Fig. 7: step responses of mass-perturbed plants.
+
+Every link mass is scaled by s ~ N(1, ``spread``²) (default 1 % standard deviation),
+independently per plant (:func:`rbctrl.campaign.sample_mass_plants`, seeded); each plant
+runs the step of :mod:`rbctrl.experiments` (at rest at θ₀, no noise) under every
+controller, as one job of :func:`rbctrl.campaign.run_campaign` on any executor. The
+dispersion of θ(t) across the plants is the measure of robustness.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .campaign import PlantSpec, run_campaign, sample_mass_plants
+from .controller import ComputedTorque
+from .experiment_setup import build_controllers, jsonable, start_or, step_goal
+from .metrics import compute_metrics
+from .simulation import simulate
+from .trajectories import JointStep
+
+__all__ = ["MonteCarloResult", "run_monte_carlo"]
+
+
+@dataclass(frozen=True)
+class MonteCarloResult:
+    """Step responses of many plants, per controller (q: (plants, samples, nv) [rad])."""
+
+    t: np.ndarray
+    q: Mapping[str, np.ndarray]
+    q_ref: np.ndarray
+    masses: tuple[dict, ...]
+    metrics: Mapping[str, dict]
+    settings: Mapping[str, object] = field(default_factory=dict)
+    name: str = "monte_carlo"
+
+    def to_dict(self) -> dict:
+        return {
+            "experiment": self.name,
+            "settings": jsonable(self.settings),
+            "metrics": jsonable(self.metrics),
+        }
+
+
+def _mc_task(job: dict) -> dict:
+    """One Monte Carlo plant: step responses of every controller (module-level)."""
+    robot, plant = job["nominal"].build(), job["plant"].build()
+    out = {}
+    for name, K in job["gains"].items():
+        ctrl = ComputedTorque(robot, np.asarray(K), saturate=job["saturate"], name=name)
+        res = simulate(
+            plant,
+            ctrl,
+            JointStep(job["q0"], job["goal"]),
+            duration=job["duration"],
+            dt=job["dt"],
+            q0=job["q0"],
+            v0=np.zeros(robot.nv),
+            seed=job["seed"],
+            friction=job["friction"],
+        )
+        met = compute_metrics(res, step=(job["q0"], job["goal"]))
+        out[name] = (res.q[:: job["keep_every"]].copy(), met.to_dict())
+    return out
+
+
+def run_monte_carlo(
+    robot,
+    gains,
+    *,
+    n_plants=20,
+    spread=0.01,
+    distribution="normal",
+    seed=0,
+    q0=None,
+    goal=None,
+    duration=5.0,
+    dt=1e-3,
+    keep_every=10,
+    executor=None,
+    max_workers=None,
+    chunksize=1,
+    progress=False,
+    saturate=False,
+    friction="stick_slip",
+) -> MonteCarloResult:
+    """Step responses of ``n_plants`` mass-perturbed plants (Fig. 7), on an executor."""
+    q0 = start_or(robot, q0)
+    goal = step_goal(robot, q0) if goal is None else np.asarray(goal, float)
+    names = list(build_controllers(robot, gains, saturate))
+    specs, seeds = sample_mass_plants(
+        robot, n_plants, spread=spread, distribution=distribution, seed=seed
+    )
+    base = PlantSpec.of(robot)
+    gl = {str(k): np.asarray(v, float).tolist() for k, v in gains.items()}
+    jobs = [
+        dict(
+            nominal=base,
+            plant=s,
+            gains=gl,
+            q0=q0,
+            goal=goal,
+            duration=duration,
+            dt=dt,
+            seed=sd,
+            keep_every=int(keep_every),
+            saturate=saturate,
+            friction=friction,
+        )
+        for s, sd in zip(specs, seeds)
+    ]
+    out = run_campaign(
+        _mc_task,
+        jobs,
+        executor=executor,
+        max_workers=max_workers,
+        chunksize=chunksize,
+        progress=progress,
+        label="monte carlo",
+    )
+    t = (np.arange(round(duration / dt) + 1) * dt)[::keep_every]
+    q = {n: np.stack([o[n][0] for o in out]) for n in names}
+    metrics = {}
+    for n in names:
+        std = q[n].std(axis=0)
+        per = [o[n][1] for o in out]
+        metrics[n] = {
+            "dispersion_std_max_rad": float(std.max()),
+            "dispersion_spread_max_rad": float((q[n].max(0) - q[n].min(0)).max()),
+            "final_std_rad": std[-1].tolist(),
+            "rms_error_mean_rad": float(np.mean([p["rms_error"] for p in per])),
+            "settling_time_max_s": max((p["settling_time"] or np.inf) for p in per),
+            # Per joint, worst (or mean, for RMS) over the plants.
+            "rms_error": np.mean([p["rms_error_per_joint"] for p in per], axis=0).tolist(),
+            "max_error": np.max([p["max_error_per_joint"] for p in per], axis=0).tolist(),
+            "peak_torque": float(max(p["peak_torque"] for p in per)),
+        }
+    settings = {
+        "n_plants": n_plants,
+        "spread": spread,
+        "distribution": distribution,
+        "seed": seed,
+        "q0": q0,
+        "goal": goal,
+        "duration_s": duration,
+        "dt_s": dt,
+    }
+    masses = tuple(dict(s.mass_scale) for s in specs)
+    q_ref = np.tile(goal, (t.size, 1))
+    return MonteCarloResult(t, q, q_ref, masses, metrics, settings)

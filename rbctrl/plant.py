@@ -1,0 +1,148 @@
+"""The true plant of the simulations: Eq. (1) with stick-slip friction, one RK4 step.
+
+Plant. Eq. (1) of the paper, M(θ)θ̈ + h(θ, θ̇) + τ_d = τ, for a "true" :class:`Robot`
+(nominal, perturbed or sampled); the disturbance τ_d enters with the sign of Eq. (1).
+Forward dynamics by Pinocchio's ABA; h holds C θ̇ + g and the friction F_v θ̇ + F_c sgn.
+The net torque τ − τ_d is held constant over a step (zero-order hold).
+
+Stick-slip (``friction="stick_slip"``, default), a per-step static-friction check in the
+spirit of Karnopp (1985). At the start of each RK4 step, joints with |θ̇_i| ≤ ``v_eps``
+are stick candidates: their velocity is set to 0 and the torque λ that static friction
+must supply to hold them (with a = 0 on the stuck set S, the free joints F obeying
+M_FF a_F = τ_F − b_F − f_F, b = C θ̇ + g) is λ_S = τ_S − b_S − M_SF a_F. A joint stays
+stuck while |λ_i| ≤ F_c,i; otherwise the worst violator is released and slips with
+kinetic friction −F_c,i sign(λ_i), and the check is repeated. During a step the Coulomb
+sign of every moving joint is frozen at its value at the start of the step; a joint whose
+velocity changes sign within a step is stopped (θ̇_i := 0) and re-checked at the next step
+(a velocity error ≤ |θ̈_i| h per reversal). ``friction="sign"`` is the exact sign model
+(sign(0) = 0) without any stiction treatment.
+
+Stiffness. With the H∞ gain of Eq. (39) the fastest closed-loop pole is ≈ −98 1/s and the
+viscous pole of the lightest joint is −F_v φ₂₂ ≈ −320 1/s, so |λh| ≈ 0.32 at h = 1 ms,
+well inside RK4's stability interval (|λh| < 2.78).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+__all__ = ["Plant"]
+
+
+class Plant:
+    """RK4 steps of the true plant with the stick-slip check (numpy, any n).
+
+    Args:
+        robot: True :class:`~rbctrl.model.Robot` (its F_v [N·m·s/rad], F_c [N·m]).
+        friction: ``"stick_slip"`` or ``"sign"`` (see the module docstring).
+        v_eps: Stiction velocity band [rad/s]: |θ̇_i| ≤ v_eps makes joint i a candidate.
+    """
+
+    def __init__(self, robot, friction: str, v_eps: float) -> None:
+        self.m, self.d = robot.model, robot.model.createData()
+        self.n, self.euclid = robot.nv, robot.nq == robot.nv
+        self.Fv, self.Fc = np.array(robot.viscous), np.array(robot.coulomb)
+        self.stick = friction == "stick_slip" and bool(np.any(self.Fc > 0))
+        self.v_eps = v_eps
+        self._cache: dict = {}
+
+    def _int(self, q, dq):
+        return q + dq if self.euclid else pin.integrate(self.m, q, dq)
+
+    def step(self, q, v, net, h):
+        """One RK4 step of size h [s] under the held net torque τ − τ_d."""
+        if self.stick:
+            cand = np.abs(v) <= self.v_eps
+            if cand.any():
+                v, stuck, sgn = self.stick_check(q, v, net, cand)
+                if stuck.any():
+                    return self.constrained_step(q, v, net, h, stuck, sgn)
+                return self._free(q, v, net, h, sgn)
+        return self._free(q, v, net, h, np.sign(v))
+
+    def _free(self, q, v, net, h, sgn):
+        """RK4 with the Coulomb signs ``sgn`` frozen over the step (one ABA per stage)."""
+        m, d, Fv = self.m, self.d, self.Fv
+        netc = net - self.Fc * sgn
+        a1 = pin.aba(m, d, q, v, netc - Fv * v)
+        q2, v2 = self._int(q, 0.5 * h * v), v + 0.5 * h * a1
+        a2 = pin.aba(m, d, q2, v2, netc - Fv * v2)
+        q3, v3 = self._int(q, 0.5 * h * v2), v + 0.5 * h * a2
+        a3 = pin.aba(m, d, q3, v3, netc - Fv * v3)
+        q4, v4 = self._int(q, h * v3), v + h * a3
+        a4 = pin.aba(m, d, q4, v4, netc - Fv * v4)
+        qn = self._int(q, (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4))
+        vn = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        if self.stick:
+            vn[vn * sgn < 0] = 0.0
+        return qn, vn
+
+    def stick_check(self, q, v, net, cand):
+        """Static-friction check of the candidates ``cand`` (mask, |q̇_i| ≤ v_eps).
+
+        Returns:
+            (q̇ with the candidates zeroed, mask of the joints that stay stuck, Coulomb
+            signs for the step: sign(q̇) if moving, sign(λ) if released, 0 if stuck).
+        """
+        v = np.where(cand, 0.0, v)
+        stuck = cand.copy()
+        slip = np.where(cand, 0.0, np.sign(v))
+        while True:
+            _, lam = self._accel(q, v, net, stuck, slip)
+            viol = np.where(stuck, np.abs(lam) - self.Fc, -np.inf)
+            i = int(np.argmax(viol))
+            if viol[i] <= 0.0:
+                return v, stuck, slip
+            stuck[i], slip[i] = False, np.sign(lam[i])
+            if not stuck.any():
+                return v, stuck, slip
+
+    def _reduced(self, stuck, q):
+        """Pinocchio model with the ``stuck`` joints locked at q (cached per episode)."""
+        m = self.m
+        locked = [j for j in range(1, m.njoints) if stuck[m.idx_vs[j]]]
+        lq = np.concatenate([q[m.idx_qs[j] : m.idx_qs[j] + m.nqs[j]] for j in locked])
+        key = (tuple(locked), lq.tobytes())
+        hit = self._cache.get(key)
+        if hit is None:
+            if len(self._cache) > 32:
+                self._cache.clear()
+            rm = pin.buildReducedModel(m, locked, q)
+            free = [j for j in range(1, m.njoints) if j not in locked]
+            fv = np.concatenate([np.arange(m.idx_vs[j], m.idx_vs[j] + m.nvs[j]) for j in free])
+            fq = np.concatenate([np.arange(m.idx_qs[j], m.idx_qs[j] + m.nqs[j]) for j in free])
+            hit = self._cache[key] = (rm, rm.createData(), fv, fq)
+        return hit
+
+    def _accel(self, q, v, net, stuck, slip, need_lam=True):
+        """Accelerations with a = 0 on ``stuck`` (ABA of the model with those joints
+        locked), and the torques λ = τ − τ_d − RNEA(q, q̇, a) static friction must supply."""
+        a = np.zeros(self.n)
+        if stuck.all():
+            pass
+        elif stuck.any():
+            rm, rd, fv, fq = self._reduced(stuck, q)
+            rhs = net - self.Fv * v - self.Fc * slip
+            a[fv] = pin.aba(rm, rd, q[fq], v[fv], rhs[fv])
+        else:
+            a = pin.aba(self.m, self.d, q, v, net - self.Fv * v - self.Fc * slip)
+        if not need_lam:
+            return a, None
+        return a, net - pin.rnea(self.m, self.d, q, v, a)
+
+    def constrained_step(self, q, v, net, h, stuck, slip):
+        """RK4 of the free joints with the ``stuck`` ones held (a = 0, q̇ = 0)."""
+        if stuck.all():
+            return q, v
+        a1, _ = self._accel(q, v, net, stuck, slip, False)
+        q2, v2 = self._int(q, 0.5 * h * v), v + 0.5 * h * a1
+        a2, _ = self._accel(q2, v2, net, stuck, slip, False)
+        q3, v3 = self._int(q, 0.5 * h * v2), v + 0.5 * h * a2
+        a3, _ = self._accel(q3, v3, net, stuck, slip, False)
+        q4, v4 = self._int(q, h * v3), v + h * a3
+        a4, _ = self._accel(q4, v4, net, stuck, slip, False)
+        qn = self._int(q, (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4))
+        vn = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        vn[vn * slip < 0] = 0.0
+        return qn, vn

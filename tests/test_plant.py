@@ -1,0 +1,75 @@
+"""Tests of rbctrl.plant: RK4 step of the true plant, static-friction check."""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from rbctrl.model import Robot
+from rbctrl.plant import Plant
+
+
+@pytest.fixture(scope="module")
+def rr():
+    return Robot.from_name("rr_planar")
+
+
+def test_frictionless_passive_plant_conserves_energy(rr):
+    """Without friction or torque the RK4 plant conserves kinetic + potential energy."""
+    free = rr.perturbed(damping={"joint1": 0, "joint2": 0}, friction={"joint1": 0, "joint2": 0})
+    plant = Plant(free, "stick_slip", 1e-4)
+
+    def energy(q, v):
+        return 0.5 * v @ free.mass_matrix(q) @ v + pin.computePotentialEnergy(
+            free.model, free.data, q
+        )
+
+    q, v = np.array([0.4, 0.3]), np.array([1.0, -2.0])
+    e0 = energy(q, v)
+    for _ in range(1000):
+        q, v = plant.step(q, v, np.zeros(2), 1e-3)
+    assert abs(energy(q, v) - e0) < 1e-6 * abs(e0) + 1e-9
+
+
+def test_holding_torque_within_coulomb_keeps_the_arm_stuck(rr):
+    """At rest, |τ − g(q)| ≤ F_c on every joint holds the arm exactly still."""
+    plant = Plant(rr, "stick_slip", 1e-4)
+    q = np.array([0.3, -0.4])
+    g = pin.rnea(rr.model, rr.model.createData(), q, np.zeros(2), np.zeros(2))
+    net = g + 0.5 * rr.coulomb * np.array([1.0, -1.0])
+    _, stuck, slip = plant.stick_check(q, np.zeros(2), net, np.array([True, True]))
+    assert stuck.all() and np.all(slip == 0)
+    qn, vn = plant.step(q, np.zeros(2), net, 1e-3)
+    assert np.array_equal(qn, q) and np.all(vn == 0)
+
+
+def test_held_joint_leaves_the_reduced_dynamics_to_the_other(rr):
+    """With joint 1 held and joint 2 slipping, a₂ = (τ₂ − g₂ − F_c,₂) / M₂₂ and θ₁ stays."""
+    plant = Plant(rr, "stick_slip", 1e-4)
+    q = np.array([0.3, -0.4])
+    g = pin.rnea(rr.model, rr.model.createData(), q, np.zeros(2), np.zeros(2))
+    net = g + np.array([0.5, 3.0]) * rr.coulomb
+    h, stuck, slip = 1e-6, np.array([True, False]), np.array([0.0, 1.0])
+    qn, vn = plant.constrained_step(q, np.zeros(2), net, h, stuck, slip)
+    a2 = (net[1] - g[1] - rr.coulomb[1]) / rr.mass_matrix(q)[1, 1]
+    assert qn[0] == q[0] and vn[0] == 0.0
+    assert vn[1] / h == pytest.approx(a2, rel=1e-4)
+
+
+def test_stick_check_releases_a_joint_beyond_coulomb(rr):
+    """At rest, a holding torque beyond F_c on joint 2 releases it with sgn λ₂ = +1."""
+    plant = Plant(rr, "stick_slip", 1e-4)
+    q = np.array([0.3, -0.4])
+    g = pin.rnea(rr.model, rr.model.createData(), q, np.zeros(2), np.zeros(2))
+    net = g + np.array([0.0, 3.0]) * rr.coulomb
+    _, stuck, slip = plant.stick_check(q, np.zeros(2), net, np.array([True, True]))
+    assert not stuck[1] and slip[1] == 1.0
+
+
+def test_sign_friction_has_no_stiction(rr):
+    """With the sign model a joint at rest starts with θ̈ = M⁻¹ (τ − g), even for |τ − g| < F_c."""
+    plant = Plant(rr, "sign", 1e-4)
+    q, h = np.array([0.3, -0.4]), 1e-8
+    g = pin.rnea(rr.model, rr.model.createData(), q, np.zeros(2), np.zeros(2))
+    _, vn = plant.step(q, np.zeros(2), g + 0.5 * rr.coulomb, h)
+    a = np.linalg.solve(rr.mass_matrix(q), 0.5 * rr.coulomb)
+    assert np.allclose(vn / h, a, rtol=1e-5)
