@@ -40,7 +40,7 @@ def closed_loop_gamma(K, vertices: Sequence[Vertex], weights) -> float:
     Args:
         K: Gain, shape (n, 2n).
         vertices: Polytope vertices.
-        weights: Object with ``matrices(n) -> (C, D)``, e.g. :class:`rbctrl.synthesis.Weights`.
+        weights: Object with ``matrices(n) -> (C, D)``, e.g. :class:`rbctrl.weights.Weights`.
     """
     K = np.asarray(K, dtype=float)
     vs = list(vertices)

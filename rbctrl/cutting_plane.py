@@ -35,7 +35,9 @@ import numpy as np
 
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope import Vertex, error_model
-from rbctrl.synthesis import DEFAULT_WEIGHTS, SynthesisResult, synthesize
+from rbctrl.synthesis import synthesize
+from rbctrl.synthesis_result import SynthesisResult
+from rbctrl.weights import DEFAULT_WEIGHTS
 
 __all__ = ["CutSynthesisResult", "lmi_violations", "synthesize_with_cuts"]
 
@@ -46,7 +48,7 @@ _CHUNK = 4096
 
 @dataclass(frozen=True)
 class CutSynthesisResult(SynthesisResult):
-    """A :class:`~rbctrl.synthesis.SynthesisResult` on the vertices plus the cuts.
+    """A :class:`~rbctrl.synthesis_result.SynthesisResult` on the vertices plus the cuts.
 
     Attributes:
         rounds: Re-solves after the first solve (0: the vertices sufficed).

@@ -45,25 +45,46 @@ size 35 (H∞), 14 and 28 (region) per vertex):
   → 12.0 s; region at the nominal B only → 34 s (slower, not faster). Kept at defaults.
 * The zero-row reduction of C, D does not apply: z = [q x; ρu] has no zero rows for
   q > 0, ρ > 0.
+
+Layout: :class:`~rbctrl.weights.Weights` in :mod:`rbctrl.weights`; the result and its
+independent checks in :mod:`rbctrl.synthesis_result`; the program in :mod:`rbctrl._program`;
+:func:`synthetic_vertices`, :func:`benchmark_lmi` and :func:`benchmark_rows` in
+:mod:`rbctrl.synthesis_benchmarks`. All are importable from here as before.
 """
 
 from __future__ import annotations
 
 import time
-import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rbctrl import _sdp
 from rbctrl._program import build_program
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
-from rbctrl.polytope import Vertex, error_model
-from rbctrl.regions import PoleRegion, region_violation
-from rbctrl.verification import closed_loop, hinf_norm
+from rbctrl.polytope import Vertex
+from rbctrl.regions import PoleRegion
+from rbctrl.synthesis_result import (
+    BLOWUP_GAIN,
+    GainBlowupWarning,
+    SynthesisResult,
+    certify_solution,
+)
+from rbctrl.weights import DEFAULT_WEIGHTS, Weights
+
+if TYPE_CHECKING:  # re-exported lazily by __getattr__ below
+    from rbctrl.synthesis_benchmarks import benchmark_lmi, benchmark_rows, synthetic_vertices
 
 __all__ = [
+    "BLOWUP_GAIN",
+    "DEFAULT_REGION",
+    "DEFAULT_WEIGHTS",
+    "FALLBACK",
+    "LMI_TOL",
+    "REGION_MARGIN",
+    "REGION_RTOL",
     "GainBlowupWarning",
     "SynthesisResult",
     "Weights",
@@ -73,121 +94,48 @@ __all__ = [
     "synthetic_vertices",
 ]
 
-BLOWUP_GAIN = 1e4
+#: Margin by which the region LMIs are tightened (keeps the poles strictly inside).
 REGION_MARGIN = 1e-6
 #: With ``region_vertices="nominal"``, vertex poles may leave the region by this much
 #: (relative, :func:`rbctrl.regions.region_violation`) before the region is imposed at
 #: every vertex instead.
 REGION_RTOL = 1e-3
+#: Largest LMI margin at which an "inaccurate" solver answer is still accepted.
 LMI_TOL = 1e-7
+#: The next solver to try when one fails (``fallback=True``).
 FALLBACK = {"IPM": "CLARABEL", "CLARABEL": "SCS", "SCS": None}
 
+#: Re s < −1, |s| < 100 [rad/s] (see the module docstring).
+DEFAULT_REGION = PoleRegion()
 
-class GainBlowupWarning(RuntimeWarning):
-    """The synthesised gain has entries above 1e4: Eq. (35) had no finite optimum."""
+# Benchmarks and their problem generators live in rbctrl.synthesis_benchmarks, which
+# imports this module; they are re-exported lazily (PEP 562) to keep the import one-way.
+_BENCHMARK_NAMES = ("benchmark_lmi", "benchmark_rows", "synthetic_vertices")
 
 
-@dataclass(frozen=True)
-class Weights:
-    """Performance output :math:`z = [\\mathrm{diag}(q)\\,x;\\ ρu]` (so D1 = 0).
+def __getattr__(name: str):
+    if name in _BENCHMARK_NAMES:
+        from rbctrl import synthesis_benchmarks
 
-    Attributes:
-        rho: Control penalty ρ ≥ 0 [rad/(rad/s²)]; 0 gives the paper's C = I, D = 0.
-        state_weight: q, a scalar or 2n entries (position then velocity weights).
-    """
-
-    rho: float = 0.01
-    state_weight: float | tuple[float, ...] = 1.0
-
-    def __post_init__(self) -> None:
-        if not np.isfinite(self.rho) or self.rho < 0:
-            raise InvalidInputError(f"rho must be finite and >= 0, got {self.rho}", value=self.rho)
-        q = np.atleast_1d(np.asarray(self.state_weight, dtype=float))
-        if not np.all(np.isfinite(q)) or np.any(q < 0):
-            raise InvalidInputError(f"state_weight must be >= 0, got {self.state_weight}", value=q)
-
-    def matrices(self, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """(C, D) with shapes (3n, 2n) and (3n, n) — or (2n, ·) when ρ = 0."""
-        q = np.broadcast_to(np.asarray(self.state_weight, dtype=float), (2 * n,))
-        C = np.diag(q)
-        D = np.zeros((2 * n, n))
-        if self.rho > 0:
-            C = np.vstack([C, np.zeros((n, 2 * n))])
-            D = np.vstack([D, self.rho * np.eye(n)])
-        return C, D
-
-    def to_dict(self) -> dict:
-        """JSON-able form."""
-        q = self.state_weight
-        return {"rho": self.rho, "state_weight": q if np.isscalar(q) else list(q)}
+        return getattr(synthesis_benchmarks, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 @dataclass(frozen=True)
-class SynthesisResult:
-    """A certified design: u = −Kx with ‖T_zw‖∞ ≤ γ on every vertex.
+class _Problem:
+    """What :func:`synthesize` was asked, checked: z = Cx + Du and the scaling s_w of B1."""
 
-    Attributes:
-        K: Gain, shape (n, 2n).
-        gamma: LMI bound γ = √μ.
-        W: Common Lyapunov matrix W = P⁻¹ of Eq. (35), shape (2n, 2n).
-        vertices: The vertices used.
-        solver, status: Back-end that produced the accepted solution and its status.
-        compile_time, solve_time: Assembly and solver wall time [s].
-        poles: Closed-loop poles per vertex, shape (n_vertices, 2n).
-        hinf_norms: Independent H∞ norm per vertex (Hamiltonian test).
-        region, weights, mode: What was asked.
-        lmi_margin: Largest normalised eigenvalue over all LMI blocks (≤ 0 is feasible).
-        iterations, attempts: Solver iterations; every "solver:status" tried, in order.
-        region_vertices: Where the region LMIs were imposed ("all" or "nominal").
-        region_violation: Largest relative distance of a vertex pole outside the region
-            (0 when all are inside; see :func:`synthesize`).
-    """
-
-    K: np.ndarray
-    gamma: float
-    W: np.ndarray
     vertices: tuple[Vertex, ...]
-    solver: str
-    status: str
-    compile_time: float
-    solve_time: float
-    poles: np.ndarray
-    hinf_norms: np.ndarray
     region: PoleRegion | None
     weights: Weights
     mode: str
-    lmi_margin: float
-    iterations: int = 0
-    attempts: tuple[str, ...] = field(default=())
-    region_vertices: str = "all"
-    region_violation: float = 0.0
+    k_bound: float | None
+    C: np.ndarray
+    D: np.ndarray
+    s_w: float
 
-    def to_dict(self) -> dict:
-        """JSON-able form (complex poles as [re, im] pairs)."""
-        return {
-            "K": self.K.tolist(),
-            "gamma": self.gamma,
-            "W": self.W.tolist(),
-            "n_vertices": len(self.vertices),
-            "solver": self.solver,
-            "status": self.status,
-            "compile_time": self.compile_time,
-            "solve_time": self.solve_time,
-            "poles": [[[p.real, p.imag] for p in row] for row in self.poles],
-            "hinf_norms": [float(v) if np.isfinite(v) else "inf" for v in self.hinf_norms],
-            "region": None if self.region is None else self.region.to_dict(),
-            "weights": self.weights.to_dict(),
-            "mode": self.mode,
-            "lmi_margin": self.lmi_margin,
-            "iterations": self.iterations,
-            "attempts": list(self.attempts),
-            "region_vertices": self.region_vertices,
-            "region_violation": self.region_violation,
-        }
-
-
-DEFAULT_REGION = PoleRegion()
-DEFAULT_WEIGHTS = Weights()
+    def describe(self) -> str:
+        return f"region={self.region}, weights={self.weights}, k_bound={self.k_bound}"
 
 
 def _check_vertices(vertices) -> tuple[Vertex, ...]:
@@ -220,15 +168,17 @@ def synthesize(
 ) -> SynthesisResult:
     """Minimise γ over the polytope, Eq. (35) with regions; return the verified design.
 
-    Whatever the solver, the answer is re-checked: every LMI block's largest eigenvalue
+    Whatever the solver, the answer is re-checked
+    (:func:`~rbctrl.synthesis_result.certify_solution`): every LMI block's largest eigenvalue
     (``lmi_margin``), the independent H∞ norm of every vertex (≤ γ(1 + 1e-4)) and every
-    vertex's closed-loop poles against the region; a solution failing a check counts as a
-    failed attempt and the next solver is tried.
+    vertex's closed-loop poles against the region; a solution failing a check, or whose
+    K = Z̃W̃⁻¹ cannot be formed (singular W̃), counts as a failed attempt and the next solver
+    is tried.
 
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
         region: LMI pole region (``None``: stability only).
-        weights: Performance output weights (see :class:`Weights`).
+        weights: Performance output weights (see :class:`~rbctrl.weights.Weights`).
         mode: "robust" (the defaults above) or "paper": Eq. (35) literally (C = I, D = 0,
             D1 = 0, no region); warns with :class:`GainBlowupWarning` if max|K| > 1e4.
         solver: "auto" (default: "IPM" in robust mode, "CLARABEL" in paper mode, whose
@@ -261,43 +211,15 @@ def synthesize(
         )
     if solver == "auto":
         solver = "CLARABEL" if mode == "paper" else "IPM"
-    n = vs[0].n
-    C, D = weights.matrices(n)
+    C, D = weights.matrices(vs[0].n)
     s_w = max(float(np.abs(v.B1).max()) for v in vs) or 1.0
+    problem = _Problem(vs, region, weights, mode, k_bound, C, D, s_w)
     attempts: list[str] = []
     try:
-        return _solve(
-            vs,
-            region,
-            weights,
-            mode,
-            solver,
-            solver_options,
-            k_bound,
-            fallback,
-            region_vertices,
-            C,
-            D,
-            s_w,
-            attempts,
-        )
+        return _solve(problem, region_vertices, solver, solver_options, fallback, attempts)
     except _RegionMissed:
         attempts.append("region_vertices:nominal->all")
-        return _solve(
-            vs,
-            region,
-            weights,
-            mode,
-            solver,
-            solver_options,
-            k_bound,
-            fallback,
-            "all",
-            C,
-            D,
-            s_w,
-            attempts,
-        )
+        return _solve(problem, "all", solver, solver_options, fallback, attempts)
 
 
 class _RegionMissed(Exception):
@@ -305,24 +227,20 @@ class _RegionMissed(Exception):
 
 
 def _solve(
-    vs,
-    region,
-    weights,
-    mode,
-    solver,
-    options,
-    k_bound,
-    fallback,
-    region_vertices,
-    C,
-    D,
-    s_w,
-    attempts,
-):
+    p: _Problem,
+    region_vertices: str,
+    solver: str,
+    options: dict | None,
+    fallback: bool,
+    attempts: list[str],
+) -> SynthesisResult:
+    """Build the program once; try ``solver``, then its :data:`FALLBACK` chain, until an
+    answer passes :func:`~rbctrl.synthesis_result.certify_solution` (``attempts`` grows)."""
     t0 = time.perf_counter()
-    prog, c = build_program(vs, region, C, D, k_bound, s_w, region_vertices, REGION_MARGIN)
+    prog, c = build_program(
+        p.vertices, p.region, p.C, p.D, p.k_bound, p.s_w, region_vertices, REGION_MARGIN
+    )
     compile_time = time.perf_counter() - t0
-    asked = f"region={region}, weights={weights}, k_bound={k_bound}"
     name, opts, last_err = solver, options, None
     while name is not None:
         try:
@@ -335,20 +253,30 @@ def _solve(
             attempts.append(f"{name}:{sol.status}")
             if sol.status == "infeasible":
                 raise InfeasibleError(
-                    f"LMIs infeasible for {asked} ({name})",
-                    region=region,
-                    weights=weights,
-                    k_bound=k_bound,
+                    f"LMIs infeasible for {p.describe()} ({name})",
+                    region=p.region,
+                    weights=p.weights,
+                    k_bound=p.k_bound,
                 )
             finite = bool(np.all(np.isfinite(sol.x)))
             margin = float(_sdp.block_margins(prog, sol.x).max()) if finite else np.inf
             ok = sol.status == "optimal" or (sol.status == "inaccurate" and margin <= LMI_TOL)
-            if mode == "paper":
+            if p.mode == "paper":
                 ok = ok or finite
             if ok:
                 try:
-                    rtol = 1e-6 if region_vertices == "all" else np.inf
-                    res = _finish(prog, sol, vs, region, mode, C, D, s_w, margin, rtol)
+                    res = certify_solution(
+                        prog,
+                        sol.x,
+                        p.vertices,
+                        region=p.region,
+                        C=p.C,
+                        D=p.D,
+                        s_w=p.s_w,
+                        mode=p.mode,
+                        margin=margin,
+                        region_rtol=1e-6 if region_vertices == "all" else np.inf,
+                    )
                 except SolverError as exc:
                     last_err = f"{name}: {exc}"
                     attempts[-1] += ":refused"
@@ -357,14 +285,14 @@ def _solve(
                         raise _RegionMissed
                     return SynthesisResult(
                         **res,
-                        vertices=vs,
+                        vertices=p.vertices,
                         solver=sol.solver,
                         status=sol.status,
                         compile_time=compile_time,
                         solve_time=sol.solve_time,
-                        region=region,
-                        weights=weights,
-                        mode=mode,
+                        region=p.region,
+                        weights=p.weights,
+                        mode=p.mode,
                         iterations=sol.iterations,
                         attempts=tuple(attempts),
                         region_vertices=region_vertices,
@@ -373,75 +301,6 @@ def _solve(
                 last_err = f"{name} returned status {sol.raw_status!r}, LMI margin {margin:.2e}"
         name = FALLBACK.get(name) if fallback else None
         opts = {"eps_abs": 1e-9, "eps_rel": 1e-9} if name == "SCS" else None
-    raise SolverError(f"no verified solution for {asked}: {last_err}", attempts=tuple(attempts))
-
-
-def _finish(prog, sol, vs, region, mode, C, D, s_w, margin, region_rtol) -> dict:
-    """K, γ and the independent checks (raises SolverError if one fails)."""
-    mu_s = float(sol.x[prog.offsets["mu"][0]])
-    Wt = prog.value("W", sol.x)
-    Zt = prog.value("Z", sol.x)
-    K = np.linalg.solve(Wt.T, Zt.T).T  # Eq. (36): K = Z W⁻¹
-    gamma = float(np.sqrt(max(mu_s, 0.0)) * s_w)
-    poles = np.array([np.linalg.eigvals(v.A - v.B @ K) for v in vs])
-    norms = np.array([hinf_norm(*closed_loop(v, K, C, D)) for v in vs])
-    violation = -np.inf if region is None else region_violation(poles, region)
-    if mode == "paper":
-        if np.abs(K).max() > BLOWUP_GAIN:
-            warnings.warn(
-                f"Eq. (35) as written has no finite optimum: max|K| = {np.abs(K).max():.3g} > "
-                f"{BLOWUP_GAIN:g} (γ = {gamma:.3g}); use mode='robust'",
-                GainBlowupWarning,
-                stacklevel=4,
-            )
-    else:
-        if not np.all(norms <= gamma * (1 + 1e-4)):
-            raise SolverError(
-                f"independent H∞ norm {norms.max():.6g} exceeds the LMI bound γ = {gamma:.6g}",
-                value=float(norms.max()),
-            )
-        if region is not None and violation > region_rtol:
-            raise SolverError(f"closed-loop poles leave {region} by {violation:.2e}", value=poles)
-    return {
-        "K": K,
-        "gamma": gamma,
-        "W": Wt / mu_s if mu_s > 0 else Wt,
-        "poles": poles,
-        "hinf_norms": norms,
-        "lmi_margin": margin,
-        "region_violation": max(violation, 0.0),
-    }
-
-
-def synthetic_vertices(n: int, n_vertices: int, seed: int | np.random.Generator) -> list[Vertex]:
-    """Arm-like vertices: η = I + U(±1e-3), φ = M⁻¹ with M SPD, eigenvalues in 0.01..5 kg·m²."""
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n_vertices):
-        Q, _ = np.linalg.qr(rng.standard_normal((n, n)))
-        M = Q @ np.diag(np.exp(rng.uniform(np.log(0.01), np.log(5.0), n))) @ Q.T
-        eta = np.eye(n) + rng.uniform(-1e-3, 1e-3, (n, n))
-        out.append(error_model(eta, np.linalg.inv(0.5 * (M + M.T))))
-    return out
-
-
-def benchmark_lmi(n: int, n_vertices: int, seed: int = 0, **kwargs) -> dict:
-    """Time one default design on :func:`synthetic_vertices` (compile and solve separate)."""
-    res = synthesize(synthetic_vertices(n, n_vertices, seed), **kwargs)
-    return {
-        "n": n,
-        "n_vertices": n_vertices,
-        "compile_s": res.compile_time,
-        "solve_s": res.solve_time,
-        "status": res.status,
-        "solver": res.solver,
-        "gamma": res.gamma,
-        "max_abs_K": float(np.abs(res.K).max()),
-    }
-
-
-def benchmark_rows(quick: bool = False) -> list[dict]:
-    """Rows for ``benchmarks/run.py``; see :func:`rbctrl.synthesis_benchmarks.benchmark_rows`."""
-    from rbctrl.synthesis_benchmarks import benchmark_rows as rows
-
-    return rows(quick=quick)
+    raise SolverError(
+        f"no verified solution for {p.describe()}: {last_err}", attempts=tuple(attempts)
+    )

@@ -1,8 +1,10 @@
-"""Timings of the LMI synthesis for ``benchmarks/run.py``: default path against plain Clarabel.
+"""LMI benchmark problems and timings for ``benchmarks/run.py``: default path against Clarabel.
 
-Both sides solve the same program (:func:`rbctrl._program.build_program`, region at every
-vertex) and pass the same independent checks; the baseline is Clarabel on it, which is
-how :func:`rbctrl.synthesis.synthesize` solved it before the structured IPM.
+Problems: :func:`synthetic_vertices` (arm-like, any n) and :func:`rr_box_vertices` (the
+paper's RR arm, closed form). In :func:`benchmark_rows` both sides solve the same program
+(:func:`rbctrl._program.build_program`, region at every vertex) and pass the same
+independent checks; the baseline is Clarabel on it, which is how
+:func:`rbctrl.synthesis.synthesize` solved it before the structured IPM.
 """
 
 from __future__ import annotations
@@ -12,27 +14,44 @@ import itertools
 import numpy as np
 
 from rbctrl.polytope import Vertex, error_model
-from rbctrl.synthesis import synthesize, synthetic_vertices
+from rbctrl.synthesis import synthesize
 
-__all__ = ["benchmark_rows", "rr_box_vertices"]
+__all__ = ["benchmark_lmi", "benchmark_rows", "rr_box_vertices", "rr_mass", "synthetic_vertices"]
 
 #: The paper's RR arm (Section 6): link masses [kg] and lengths [m], point masses at the tips.
 RR_MASSES = (0.2504, 0.2498)
 RR_LENGTHS = (0.25, 0.25)
 
 
-def _rr_mass(theta2: float) -> np.ndarray:
-    (m1, m2), (l1, l2) = RR_MASSES, RR_LENGTHS
+def rr_mass(theta2: float, m1: float = RR_MASSES[0], m2: float = RR_MASSES[1]) -> np.ndarray:
+    """Inertia matrix [kg·m²] of the RR arm with point masses m1, m2 [kg] at the link tips.
+
+    :math:`M_{11} = m_1l_1^2 + m_2(l_1^2 + l_2^2 + 2l_1l_2\\cos θ_2)`,
+    :math:`M_{12} = m_2(l_2^2 + l_1l_2\\cos θ_2)`, :math:`M_{22} = m_2l_2^2`, at θ2 [rad].
+    """
+    l1, l2 = RR_LENGTHS
     c = np.cos(theta2)
     m11 = m1 * l1**2 + m2 * (l1**2 + l2**2 + 2 * l1 * l2 * c)
     m12 = m2 * (l2**2 + l1 * l2 * c)
     return np.array([[m11, m12], [m12, m2 * l2**2]])
 
 
+def synthetic_vertices(n: int, n_vertices: int, seed: int | np.random.Generator) -> list[Vertex]:
+    """Arm-like vertices: η = I + U(±1e-3), φ = M⁻¹ with M SPD, eigenvalues in 0.01..5 kg·m²."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n_vertices):
+        Q, _ = np.linalg.qr(rng.standard_normal((n, n)))
+        M = Q @ np.diag(np.exp(rng.uniform(np.log(0.01), np.log(5.0), n))) @ Q.T
+        eta = np.eye(n) + rng.uniform(-1e-3, 1e-3, (n, n))
+        out.append(error_model(eta, np.linalg.inv(0.5 * (M + M.T))))
+    return out
+
+
 def rr_box_vertices() -> list[Vertex]:
     """64 vertices: a box over φ11, φ12 = φ21, φ22 (θ2 ∈ [0, π], padded by 1 %) and over
     η11, η21, η22 ∈ [1, 0, 1] ± 2e-3 — the shape of the default RR polytope, in closed form."""
-    phis = np.array([np.linalg.inv(_rr_mass(t)) for t in np.linspace(0.0, np.pi, 721)])
+    phis = np.array([np.linalg.inv(rr_mass(t)) for t in np.linspace(0.0, np.pi, 721)])
     lo, hi = phis.min(axis=0), phis.max(axis=0)
     pad = 0.01 * (hi - lo)
     lo, hi = lo - pad, hi + pad
@@ -48,6 +67,24 @@ def rr_box_vertices() -> list[Vertex]:
             (1 - e, 1 + e),
         )
     ]
+
+
+def benchmark_lmi(n: int, n_vertices: int, seed: int = 0, **kwargs) -> dict:
+    """Time one default design on :func:`synthetic_vertices` (compile and solve separate).
+
+    ``kwargs`` go to :func:`rbctrl.synthesis.synthesize`; times are in [s].
+    """
+    res = synthesize(synthetic_vertices(n, n_vertices, seed), **kwargs)
+    return {
+        "n": n,
+        "n_vertices": n_vertices,
+        "compile_s": res.compile_time,
+        "solve_s": res.solve_time,
+        "status": res.status,
+        "solver": res.solver,
+        "gamma": res.gamma,
+        "max_abs_K": float(np.abs(res.K).max()),
+    }
 
 
 def _run(vertices, **kwargs) -> dict:

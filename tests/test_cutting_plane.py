@@ -9,17 +9,10 @@ from rbctrl.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope import error_model
 from rbctrl.synthesis import Weights, synthesize
+from rbctrl.synthesis_benchmarks import rr_mass
 from rbctrl.verification import check_samples
 
-L1 = L2 = 0.25
-
-
-def rr_mass(theta2, m1=0.25, m2=0.25):
-    """Inertia matrix of an RR arm with point masses at the link tips."""
-    c = np.cos(theta2)
-    m11 = m1 * L1**2 + m2 * (L1**2 + L2**2 + 2 * L1 * L2 * c)
-    m12 = m2 * (L2**2 + L1 * L2 * c)
-    return np.array([[m11, m12], [m12, m2 * L2**2]])
+M0 = 0.25  # nominal link masses [kg] of this file's RR arm
 
 
 @pytest.fixture(scope="module")
@@ -27,9 +20,9 @@ def rr_models():
     """300 RR models over θ2 ∈ [0, π], masses ±2 %; a box built on θ2 ∈ [1, 2] only."""
     rng = np.random.default_rng(11)
     th = rng.uniform(0, np.pi, 300)
-    m1, m2 = 0.25 * (1 + 0.02 * rng.uniform(-1, 1, (2, 300)))
+    m1, m2 = M0 * (1 + 0.02 * rng.uniform(-1, 1, (2, 300)))
     phi = np.array([np.linalg.inv(rr_mass(t, a, b)) for t, a, b in zip(th, m1, m2)])
-    eta = phi @ np.array([rr_mass(t) for t in th])
+    eta = phi @ np.array([rr_mass(t, M0, M0) for t in th])
     inner = (th > 1.0) & (th < 2.0)
     lo, hi = phi[inner].min(0), phi[inner].max(0)
     elo, ehi = eta[inner].min(0), eta[inner].max(0)

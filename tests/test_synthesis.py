@@ -1,12 +1,12 @@
 """Tests of rbctrl.synthesis: Eq. (35) with pole regions, verified independently."""
 
-import itertools
 import json
 
 import control
 import numpy as np
 import pytest
 
+from rbctrl import _sdp
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import error_model
 from rbctrl.regions import PoleRegion, in_region, region_violation
@@ -14,45 +14,23 @@ from rbctrl.synthesis import (
     REGION_RTOL,
     GainBlowupWarning,
     Weights,
-    benchmark_lmi,
     synthesize,
     synthetic_vertices,
 )
+from rbctrl.synthesis_benchmarks import RR_MASSES, rr_box_vertices, rr_mass
 from rbctrl.verification import check_samples
 
-M1, M2, L1, L2 = 0.2504, 0.2498, 0.25, 0.25
+M1, M2 = RR_MASSES
 PAPER_VERTICES = [
     error_model(np.array([[1.0006, 0], [0.0016, 1.0003]]), np.diag([64.0, 320.0])),  # Eq. (37)
     error_model(np.array([[0.9994, 0], [-0.0016, 0.9997]]), np.array([[32.0, -128], [-128, 64]])),
 ]
 
 
-def rr_mass(theta2, m1=M1, m2=M2):
-    """Inertia matrix of the paper's RR arm with point masses at the link tips."""
-    c = np.cos(theta2)
-    m11 = m1 * L1**2 + m2 * (L1**2 + L2**2 + 2 * L1 * L2 * c)
-    m12 = m2 * (L2**2 + L1 * L2 * c)
-    return np.array([[m11, m12], [m12, m2 * L2**2]])
-
-
 @pytest.fixture(scope="module")
 def rr_box():
     """2^6 box over φ11, φ12 = φ21, φ22 (closed form, θ2 ∈ [0, π], +1 %), η11, η21, η22 ± 2e-3."""
-    phis = np.array([np.linalg.inv(rr_mass(t)) for t in np.linspace(0, np.pi, 721)])
-    lo, hi = phis.min(axis=0), phis.max(axis=0)
-    pad = 0.01 * (hi - lo)
-    lo, hi = lo - pad, hi + pad
-    vs = []
-    for p11, p12, p22, e11, e21, e22 in itertools.product(
-        (lo[0, 0], hi[0, 0]),
-        (lo[0, 1], hi[0, 1]),
-        (lo[1, 1], hi[1, 1]),
-        (1 - 2e-3, 1 + 2e-3),
-        (-2e-3, 2e-3),
-        (1 - 2e-3, 1 + 2e-3),
-    ):
-        vs.append(error_model(np.array([[e11, 0], [e21, e22]]), np.array([[p11, p12], [p12, p22]])))
-    return vs
+    return rr_box_vertices()
 
 
 @pytest.fixture(scope="module")
@@ -188,16 +166,52 @@ def test_nominal_region_escalates_when_vertices_differ():
 
 
 def test_input_validation():
-    """Bad weights, modes and vertex sets raise InvalidInputError with the value."""
-    with pytest.raises(InvalidInputError, match="-1"):
-        Weights(rho=-1)
+    """Bad modes, region placements and vertex sets raise InvalidInputError with the value."""
     with pytest.raises(InvalidInputError, match="'nope'"):
         synthesize(PAPER_VERTICES, mode="nope")
     with pytest.raises(InvalidInputError, match="at least one"):
         synthesize([])
+    with pytest.raises(InvalidInputError, match="'some'"):
+        synthesize(PAPER_VERTICES, region_vertices="some")
 
 
-def test_benchmark_helper_reports_times():
-    """benchmark_lmi returns separate compile and solve times and the status."""
-    out = benchmark_lmi(2, 4, seed=0)
-    assert out["status"] == "optimal" and out["compile_s"] >= 0 and out["solve_s"] > 0
+def _singular_first_answer(monkeypatch):
+    """Make the first solver call return W̃ = Z̃ = 0, μ = 1 with status "optimal"."""
+    real, calls = _sdp.solve, []
+
+    def fake(prog, c, name, options=None):
+        calls.append(name)
+        if len(calls) > 1:
+            return real(prog, c, name, options)
+        x = np.zeros(prog.nx)
+        x[prog.offsets["mu"][0]] = 1.0
+        return _sdp.SdpSolution(x, "optimal", name, 1, 0.0, "fake")
+
+    monkeypatch.setattr(_sdp, "solve", fake)
+
+
+@pytest.mark.parametrize("mode", ["robust", "paper"])
+def test_singular_w_is_a_solver_error(monkeypatch, mode):
+    """An answer with singular W̃ (no K = Z̃W̃⁻¹) is refused with SolverError, not LinAlgError."""
+    _singular_first_answer(monkeypatch)
+    with pytest.raises(SolverError, match="cannot be finished") as info:
+        synthesize(PAPER_VERTICES[:1], mode=mode, solver="CLARABEL", fallback=False)
+    assert info.value.attempts == ("CLARABEL:optimal:refused",)
+
+
+def test_singular_w_falls_back(monkeypatch):
+    """An answer with singular W̃ triggers the fallback, whose design then verifies."""
+    _singular_first_answer(monkeypatch)
+    res = synthesize(PAPER_VERTICES[:1], solver="IPM")
+    assert res.attempts == ("IPM:optimal:refused", "CLARABEL:optimal")
+    assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
+
+
+def test_paper_mode_with_scs_raises_only_solver_errors():
+    """Eq. (35) literally with SCS and no fallback either verifies or raises SolverError."""
+    try:
+        res = synthesize(PAPER_VERTICES, mode="paper", solver="SCS", fallback=False)
+    except SolverError as exc:
+        assert exc.attempts and exc.attempts[0].startswith("SCS:")
+    else:
+        assert np.all(np.isfinite(res.K)) and res.solver == "SCS"
