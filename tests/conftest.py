@@ -1,8 +1,24 @@
-"""Shared fixtures: one quick demo run serves the demo and the browser tests."""
+"""Shared fixtures: the RR arm, the UR5, and one quick demo run for demo and browser tests."""
 
 from __future__ import annotations
 
 import pytest
+
+
+@pytest.fixture(scope="session")
+def rr():
+    """The bundled two-link arm of the paper (treat as read-only)."""
+    from rbctrl.model import Robot
+
+    return Robot.from_name("rr_planar")
+
+
+@pytest.fixture(scope="session")
+def ur5():
+    """UR5 from example-robot-data (treat as read-only)."""
+    from rbctrl.model import Robot
+
+    return Robot.from_name("ur5")
 
 
 @pytest.fixture(scope="session")

@@ -11,12 +11,6 @@ from rbctrl.baselines import PAPER_K
 from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.campaign import PlantSpec, Progress, run_campaign, sample_mass_plants
 from rbctrl.experiments import run_monte_carlo
-from rbctrl.model import Robot
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 def _square(x):

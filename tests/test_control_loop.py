@@ -7,14 +7,8 @@ from rbctrl.baselines import PAPER_K
 from rbctrl.control_loop import check_divergence
 from rbctrl.controller import ComputedTorque
 from rbctrl.errors import DivergenceError
-from rbctrl.model import Robot
 from rbctrl.simulation import SensorNoise, StepDisturbance, simulate
 from rbctrl.trajectories import Circle, JointStep, circle_trajectory, planar_rr
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 @pytest.fixture(scope="module")

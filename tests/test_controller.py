@@ -7,12 +7,6 @@ from rbctrl.baselines import PAPER_K
 from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.controller import ComputedTorque, check_gains, closed_loop_poles
 from rbctrl.errors import InvalidInputError
-from rbctrl.model import Robot
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 def test_paper_gain_is_stable_with_u_minus_kx():

@@ -17,11 +17,6 @@ from rbctrl.model import Robot
 from rbctrl.trajectories import planar_rr
 
 
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
 def test_rr_starts_extended_and_steps_by_the_paper_angles(rr):
     """The RR arm starts at θ = 0 and its step is [π/60, π/36] rad."""
     q0 = start_configuration(rr)

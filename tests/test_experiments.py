@@ -14,18 +14,6 @@ from rbctrl.experiments import (
     run_step,
     start_configuration,
 )
-from rbctrl.model import Robot
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
-@pytest.fixture(scope="module")
-def ur5():
-    return Robot.from_name("ur5")
-
 
 GAINS = {"hinf": PAPER_K, "pd": pd_gains(2)}
 

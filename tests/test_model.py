@@ -38,11 +38,6 @@ def closed_form(q, v):
     return M, cor, g, f
 
 
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
 def rel(a, b):
     return np.linalg.norm(a - b) / max(np.linalg.norm(b), 1e-300)
 

@@ -3,19 +3,12 @@
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-import pytest
 
 from rbctrl.baselines import PAPER_K, pd_gain
 from rbctrl.experiments import run_step
-from rbctrl.model import Robot
 from rbctrl.montecarlo import run_monte_carlo
 
 GAINS = {"hinf": PAPER_K, "pd": pd_gain(2)}
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 def test_zero_spread_reproduces_the_nominal_step(rr):

@@ -4,13 +4,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from rbctrl.model import Robot
 from rbctrl.plant import Plant
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 def test_frictionless_passive_plant_conserves_energy(rr):

@@ -1,19 +1,11 @@
 """Tests of rbctrl.plots: every figure is written as a PNG file."""
 
-import pytest
-
 from rbctrl import plots
 from rbctrl.baselines import PAPER_K
 from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.experiments import run_circle, run_disturbance, run_monte_carlo, run_step
-from rbctrl.model import Robot
 
 PNG = b"\x89PNG\r\n\x1a\n"
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 def test_all_figures_are_png(rr, tmp_path):

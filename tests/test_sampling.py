@@ -18,11 +18,6 @@ TABLE4_MAX = np.array([[64.0, 0.0], [0.0, 320.0]])
 
 
 @pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
-@pytest.fixture(scope="module")
 def rr_spec(rr):
     return load_spec(rr, locate_robot("rr_planar").uncertainty)
 

@@ -12,7 +12,6 @@ from rbctrl.baselines import PAPER_K
 from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.controller import ComputedTorque, closed_loop_matrix
 from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
-from rbctrl.model import Robot
 from rbctrl.simulation import (
     SensorNoise,
     StepDisturbance,
@@ -20,11 +19,6 @@ from rbctrl.simulation import (
     simulate,
 )
 from rbctrl.trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
 
 
 @pytest.fixture(scope="module")

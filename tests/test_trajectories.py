@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.model import Robot
 from rbctrl.trajectories import (
     Circle,
     Hold,
@@ -13,16 +12,6 @@ from rbctrl.trajectories import (
     circle_trajectory,
     planar_rr,
 )
-
-
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
-@pytest.fixture(scope="module")
-def ur5():
-    return Robot.from_name("ur5")
 
 
 def _fd_consistent(t, q, qd, qdd, tol):

@@ -11,11 +11,6 @@ from rbctrl.robots import locate_robot
 from rbctrl.uncertainty import default_spec, load_spec
 
 
-@pytest.fixture(scope="module")
-def rr():
-    return Robot.from_name("rr_planar")
-
-
 def write(tmp_path, text):
     path = tmp_path / "u.toml"
     path.write_text(text)
