@@ -65,6 +65,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--radius", type=float, help="pole region: |s| < radius [1/s]")
     p.add_argument("--damping", type=float, help="pole region: damping ratio >= zeta")
     p.add_argument("--rho", type=float, help="control penalty in z = [x; rho u]")
+    p.add_argument("--k-bound", type=float, help="bound on the spectral norm of K")
     p.add_argument("--paper", action="store_true", help="solve Eq. (35) literally")
     p.add_argument("--out", type=Path, required=True, metavar="design.json")
 
@@ -151,6 +152,7 @@ def _design(args) -> int:
         radius=args.radius,
         damping=args.damping,
         rho=args.rho,
+        k_bound=args.k_bound,
         paper=args.paper,
         out=args.out,
         verbose=True,

@@ -178,6 +178,7 @@ def run_design(
     radius: float | None = None,
     damping: float | None = None,
     rho: float | None = None,
+    k_bound: float | None = None,
     paper: bool = False,
     out: str | os.PathLike[str] | None = None,
     verbose: bool = False,
@@ -186,7 +187,8 @@ def run_design(
     """Sample, build the polytope, synthesise K, certify on fresh plants, write design.json.
 
     With ``paper=True`` Eq. (35) is solved literally (C = I, D = 0, no region) on the
-    paper's two-vertex polytope unless another ``polytope`` is named.
+    paper's two-vertex polytope unless another ``polytope`` is named. ``k_bound`` bounds the
+    spectral norm ‖K‖₂ (conservatively, see :func:`rbctrl.synthesis.synthesize`).
     """
     if unc is None:
         unc = run_uncertainty(
@@ -202,6 +204,8 @@ def run_design(
     cov = coverage(poly, unc.fresh)
     weights = DEFAULT_WEIGHTS if rho is None else Weights(rho=rho)
     kwargs = {"region": _region(alpha, radius, damping), "weights": weights}
+    if k_bound is not None and not paper:
+        kwargs["k_bound"] = k_bound
     with warnings.catch_warnings():
         if not verbose:
             warnings.simplefilter("ignore")
