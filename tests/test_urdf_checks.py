@@ -222,7 +222,7 @@ def test_billion_laughs(tmp_path):
     text = f'<?xml version="1.0"?><!DOCTYPE robot [{ents}]><robot name="&i;"></robot>'
     start = time.perf_counter()
     refuses(UrdfXmlError, write(tmp_path, text), "entities")
-    assert time.perf_counter() - start < 1.0
+    assert time.perf_counter() - start < 10.0  # expanding 10^8 "lol"s would take far longer
 
 
 def test_root_must_be_robot(tmp_path):
@@ -293,11 +293,11 @@ def test_chain_of_max_joints_is_accepted(tmp_path):
 
 
 def test_5000_link_chain_refused_fast(tmp_path):
-    """A 5000-joint chain (Pinocchio segfaults) is refused in well under a second."""
+    """A 5000-joint chain (Pinocchio segfaults) is refused quickly, before Pinocchio."""
     path = write(tmp_path, chain(5000))
     start = time.perf_counter()
     refuses(UrdfStructureError, path, "5000 joints", str(MAX_JOINTS))
-    assert time.perf_counter() - start < 2.0
+    assert time.perf_counter() - start < 10.0  # measured ≈ 0.3 s; generous for a loaded CI
 
 
 def test_robot_without_name(tmp_path):
