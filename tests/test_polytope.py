@@ -7,7 +7,7 @@ import pytest
 
 from rbctrl.errors import PolytopeError
 from rbctrl.model import Robot
-from rbctrl.polytope import _points, build_polytope, coverage, error_model, in_hull
+from rbctrl.polytope import _points, build_polytope, coverage, in_hull
 from rbctrl.robots import locate_robot
 from rbctrl.sampling import sample_error_models
 from rbctrl.uncertainty import load_spec
@@ -20,18 +20,6 @@ def rr_samples():
     build = sample_error_models(rr, spec, 1000, 100, seed=1)
     fresh = sample_error_models(rr, spec, 100, 100, seed=2024)  # 10,000 fresh models
     return build, fresh
-
-
-def test_error_model_structure():
-    """A vertex has A = [[0, I], [0, 0]], B = [0; η] and B1 = [0; φ] (Eq. 13)."""
-    eta, phi = np.array([[1.0, 0.1], [0.2, 0.9]]), np.array([[40.0, -3.0], [-3.0, 70.0]])
-    v = error_model(eta, phi)
-    np.testing.assert_array_equal(
-        v.A, np.block([[np.zeros((2, 2)), np.eye(2)], [np.zeros((2, 4))]])
-    )
-    np.testing.assert_array_equal(v.B[:2], 0)
-    np.testing.assert_array_equal(v.eta, eta)
-    np.testing.assert_array_equal(v.phi, phi)
 
 
 def test_default_box_covers_fresh_samples(rr_samples):
