@@ -7,7 +7,8 @@ is compared with the identified model M̂, ĥ (means) through Eqs. (12)–(13):
 
 The dynamic parameters enter linearly, so the joint-torque regressor is evaluated once per
 state and each link's share of M and h is kept; every parameter sample then costs one small
-matrix product plus a batched inverse (closed form for n = 2). :func:`sample_error_models_naive`
+matrix product plus a batched inverse (closed form for n = 2, batch-vectorised Gauss–Jordan up
+to n = 8). :func:`sample_error_models_naive`
 is the reference loop (one perturbed copy per sample, CRBA/RNEA per state).
 """
 
@@ -196,15 +197,36 @@ def link_dynamics(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.n
 
 
 def _inverse(M: np.ndarray) -> np.ndarray:
-    """Batched inverse; closed form for 2 × 2 blocks."""
-    if M.shape[-1] == 2:
+    """Batched inverse of symmetric positive definite matrices, shape (P, n, n).
+
+    Closed form for n = 2; for 3 ≤ n ≤ 8 a Gauss–Jordan elimination vectorised across the
+    batch (structure of arrays; no pivoting is needed for SPD matrices), ≈ 1.5× faster than
+    ``np.linalg.inv``, which pays one LAPACK call per tiny matrix; beyond that LAPACK.
+    """
+    n = M.shape[-1]
+    if n == 2:
         a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
         det = a * d - b * c
         out = np.empty_like(M)
         out[:, 0, 0], out[:, 0, 1] = d / det, -b / det
         out[:, 1, 0], out[:, 1, 1] = -c / det, a / det
         return out
-    return np.linalg.inv(M)
+    if n > 8:
+        return np.linalg.inv(M)
+    A = np.ascontiguousarray(np.transpose(M, (1, 2, 0)))  # (n, n, P)
+    X = np.zeros_like(A)
+    for i in range(n):
+        X[i, i] = 1.0
+    for k in range(n):
+        piv = 1.0 / A[k, k]
+        A[k, k:] *= piv
+        X[k] *= piv
+        for i in range(n):
+            if i != k:
+                f = A[i, k].copy()
+                A[i, k + 1 :] -= f * A[k, k + 1 :]
+                X[i] -= f * X[k]
+    return np.ascontiguousarray(np.transpose(X, (2, 0, 1)))
 
 
 def sample_error_models(

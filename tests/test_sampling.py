@@ -115,3 +115,14 @@ def test_truncated_draws_stay_in_bounds(rr, rr_spec):
     assert np.abs(s.xi).max() > 0.99
     with pytest.raises(UncertaintyError):
         sample_error_models(rr, rr_spec, 5, 2, truncate=-1.0)
+
+
+@pytest.mark.parametrize("n", [2, 3, 6, 7, 9])
+def test_batched_inverse_matches_lapack(n):
+    """The batched SPD inverse equals numpy's LAPACK inverse to 1e-12 relative."""
+    rng = np.random.default_rng(n)
+    A = rng.standard_normal((50, n, n))
+    M = A @ A.transpose(0, 2, 1) + 0.1 * np.eye(n)
+    ref = np.linalg.inv(M)
+    out = sampling._inverse(M)
+    assert np.abs(out - ref).max() <= 1e-12 * np.abs(ref).max()
