@@ -20,6 +20,7 @@ import shutil
 import signal
 import subprocess
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +41,7 @@ CHROMIUM_FLAGS = (
     "--disable-extensions",
     "--no-first-run",
     "--no-default-browser-check",
+    "--disable-dev-shm-usage",
     "--enable-logging=stderr",
     "--v=0",
 )
@@ -95,42 +97,53 @@ def run_page(
     *,
     window_size: tuple[int, int] = (800, 600),
     budget_ms: int = 4000,
-    timeout_s: float = 120.0,
+    timeout_s: float = 45.0,
+    attempts: int = 4,
 ) -> PageRun:
     """Load ``page`` in headless Chromium; return its DOM, console log and a screenshot.
 
     Chromium runs in its own process group with a fresh profile under ``workdir``; on
-    timeout that process group (and only it) is killed.
+    timeout that process group (and only it) is killed and the load is tried again, up to
+    ``attempts`` times (a cold Chromium occasionally never returns on this machine).
     """
     binary = require_chromium()
     shot = workdir / f"{page.stem}.png"
-    profile = Path(tempfile.mkdtemp(prefix="chromium-profile-", dir=workdir))
-    cmd = [
-        binary,
-        *CHROMIUM_FLAGS,
-        f"--user-data-dir={profile}",
-        f"--window-size={window_size[0]},{window_size[1]}",
-        f"--virtual-time-budget={budget_ms}",
-        f"--screenshot={shot}",
-        "--dump-dom",
-        page.resolve().as_uri(),
-    ]
-    proc = subprocess.Popen(
-        cmd,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        stdin=subprocess.DEVNULL,
-        start_new_session=True,
-        text=True,
-    )
-    try:
-        out, err = proc.communicate(timeout=timeout_s)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.communicate()
-        pytest.fail(f"chromium did not finish loading {page} within {timeout_s} s")
-    finally:
-        shutil.rmtree(profile, ignore_errors=True)
+    for attempt in range(1, attempts + 1):
+        profile = Path(tempfile.mkdtemp(prefix="chromium-profile-", dir=workdir))
+        cmd = [
+            binary,
+            *CHROMIUM_FLAGS,
+            f"--user-data-dir={profile}",
+            f"--window-size={window_size[0]},{window_size[1]}",
+            f"--virtual-time-budget={budget_ms}",
+            f"--screenshot={shot}",
+            "--dump-dom",
+            page.resolve().as_uri(),
+        ]
+        proc = subprocess.Popen(
+            cmd,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            stdin=subprocess.DEVNULL,
+            start_new_session=True,
+            text=True,
+        )
+        try:
+            out, err = proc.communicate(timeout=timeout_s)
+            break
+        except subprocess.TimeoutExpired:
+            # A browser that never returns is the environment, not the page: the page's
+            # own errors are read from its DOM. Kill its process group and try again.
+            os.killpg(proc.pid, signal.SIGKILL)
+            _, err = proc.communicate()
+            if attempt == attempts:
+                pytest.fail(
+                    f"chromium did not finish loading {page} within {timeout_s} s "
+                    f"({attempts} attempts); last stderr:\n{(err or '')[-2000:]}"
+                )
+            time.sleep(5.0)
+        finally:
+            shutil.rmtree(profile, ignore_errors=True)
     if proc.returncode != 0 or not shot.is_file():
         pytest.fail(f"chromium failed on {page} (exit {proc.returncode}):\n{err[-3000:]}")
     return PageRun(dom=out, stderr=err, screenshot=shot)
