@@ -21,6 +21,7 @@ import signal
 import subprocess
 import tempfile
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -141,6 +142,7 @@ def run_page(
                     f"chromium did not finish loading {page} within {timeout_s} s "
                     f"({attempts} attempts); last stderr:\n{(err or '')[-2000:]}"
                 )
+            warnings.warn(f"chromium hung on {page.name} (try {attempt}); retrying", stacklevel=2)
             time.sleep(5.0)
         finally:
             shutil.rmtree(profile, ignore_errors=True)
