@@ -99,7 +99,7 @@ def run_page(
     window_size: tuple[int, int] = (800, 600),
     budget_ms: int = 4000,
     timeout_s: float = 45.0,
-    attempts: int = 4,
+    attempts: int = 5,
 ) -> PageRun:
     """Load ``page`` in headless Chromium; return its DOM, console log and a screenshot.
 
