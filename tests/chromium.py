@@ -99,13 +99,15 @@ def run_page(
     window_size: tuple[int, int] = (800, 600),
     budget_ms: int = 4000,
     timeout_s: float = 45.0,
-    attempts: int = 5,
+    attempts: int = 4,
 ) -> PageRun:
     """Load ``page`` in headless Chromium; return its DOM, console log and a screenshot.
 
     Chromium runs in its own process group with a fresh profile under ``workdir``; on
     timeout that process group (and only it) is killed and the load is tried again, up to
-    ``attempts`` times (a cold Chromium occasionally never returns on this machine).
+    ``attempts`` times: about one load in eight never returns from ``--virtual-time-budget``
+    on this machine (measured), so from the third attempt on the page is captured after its
+    load instead (``--timeout``), which has not hung in our measurements.
     """
     binary = require_chromium()
     shot = workdir / f"{page.stem}.png"
@@ -116,7 +118,9 @@ def run_page(
             *CHROMIUM_FLAGS,
             f"--user-data-dir={profile}",
             f"--window-size={window_size[0]},{window_size[1]}",
-            f"--virtual-time-budget={budget_ms}",
+            # Virtual time runs the page's animation loop for budget_ms; Chromium here now and
+            # then never returns from it, so later attempts capture at load (--timeout).
+            f"--virtual-time-budget={budget_ms}" if attempt <= 2 else f"--timeout={budget_ms}",
             f"--screenshot={shot}",
             "--dump-dom",
             page.resolve().as_uri(),
