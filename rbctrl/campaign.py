@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import functools
 import os
-import sys
-import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -24,8 +22,9 @@ import numpy as np
 
 from .checks import finite_scalar
 from .errors import InvalidInputError
+from .progress import Progress
 
-__all__ = ["PlantSpec", "Progress", "cached_robot", "run_campaign", "sample_mass_plants"]
+__all__ = ["PlantSpec", "cached_robot", "run_campaign", "sample_mass_plants"]
 
 
 @dataclass(frozen=True)
@@ -114,29 +113,6 @@ def sample_mass_plants(
     return specs, children
 
 
-class Progress:
-    """A tiny progress printer on stderr (``enabled=False`` silences it)."""
-
-    def __init__(self, total: int, label: str = "campaign", *, enabled=True, stream=None):
-        self.total, self.label, self.enabled = int(total), label, bool(enabled)
-        self.stream = stream if stream is not None else sys.stderr
-        self.done, self._t0, self._last = 0, time.perf_counter(), -1.0
-
-    def update(self, k: int = 1) -> None:
-        """Count ``k`` finished jobs and redraw at most ten times a second."""
-        self.done += k
-        now = time.perf_counter()
-        if self.enabled and (now - self._last > 0.1 or self.done >= self.total):
-            self._last = now
-            pct = 100.0 * self.done / max(self.total, 1)
-            end = "\n" if self.done >= self.total else ""
-            self.stream.write(
-                f"\r{self.label}: {self.done}/{self.total} ({pct:3.0f} %) "
-                f"{now - self._t0:6.1f} s{end}"
-            )
-            self.stream.flush()
-
-
 def _run_chunk(task: Callable, jobs: Sequence) -> list:
     return [task(job) for job in jobs]
 
@@ -166,7 +142,7 @@ def run_campaign(
     if int(chunksize) != chunksize or chunksize < 1:
         raise InvalidInputError(f"chunksize must be a positive integer, got {chunksize!r}")
     chunks = [jobs[i : i + chunksize] for i in range(0, len(jobs), int(chunksize))]
-    bar = Progress(len(jobs), label, enabled=progress)
+    bar, done = Progress(label, enabled=progress), 0
     own = executor is None
     if own:
         executor = ProcessPoolExecutor(max_workers=max_workers or os.cpu_count() or 1)
@@ -176,7 +152,8 @@ def run_campaign(
         for fut in as_completed(futures):
             i = futures[fut]
             out[i] = fut.result()
-            bar.update(len(chunks[i]))
+            done += len(chunks[i])
+            bar(done, len(jobs))
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InvalidInputError
+from .report import table_html
 
 __all__ = ["html_table", "inline_html", "quick_mode"]
 
@@ -24,14 +25,6 @@ def quick_mode(environ: Mapping[str, str] | None = None) -> bool:
     """Whether ``RBCTRL_QUICK`` asks for the short version (set and not 0/false/no/off)."""
     env = os.environ if environ is None else environ
     return env.get("RBCTRL_QUICK", "").strip().lower() not in _FALSE
-
-
-def _cell(value, digits: int) -> str:
-    if isinstance(value, bool | np.bool_):
-        return "yes" if value else "no"
-    if isinstance(value, float | np.floating):
-        return "—" if not np.isfinite(value) else f"{float(value):.{digits}g}"
-    return html.escape(str(value))
 
 
 def html_table(header: Sequence[str], rows: Sequence[Sequence], *, digits: int = 6):
@@ -52,22 +45,7 @@ def html_table(header: Sequence[str], rows: Sequence[Sequence], *, digits: int =
             raise InvalidInputError(
                 f"row {i} has {len(r)} cells, the header {len(header)}", value=len(r)
             )
-    left = "text-align:left"
-    right = "text-align:right;font-variant-numeric:tabular-nums"
-    head = "".join(
-        f'<th style="{left if j == 0 else right}">{html.escape(str(h))}</th>'
-        for j, h in enumerate(header)
-    )
-    body = "".join(
-        "<tr>"
-        + "".join(
-            f'<td style="{left if j == 0 else right}">{_cell(v, digits)}</td>'
-            for j, v in enumerate(r)
-        )
-        + "</tr>"
-        for r in rows
-    )
-    return HTML(f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
+    return HTML(table_html(header, rows, digits=digits))
 
 
 def inline_html(

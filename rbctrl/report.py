@@ -72,22 +72,24 @@ class Section:
         return f"<h2>{html.escape(self.title)}</h2>\n" + "\n".join(self.parts)
 
 
-def _cell(value) -> str:
-    if isinstance(value, bool):
+def _cell(value, digits: int = 6) -> str:
+    if isinstance(value, (bool, np.bool_)):
         return '<span class="ok">yes</span>' if value else '<span class="bad">no</span>'
     if isinstance(value, (float, np.floating)):
-        return "—" if not np.isfinite(value) else f"{value:.6g}"
+        return "—" if not np.isfinite(value) else f"{float(value):.{digits}g}"
     return html.escape(str(value))
 
 
-def table_html(header: Sequence[str], rows: Sequence[Sequence]) -> str:
-    """An HTML table; the first column is left-aligned."""
+def table_html(header: Sequence[str], rows: Sequence[Sequence], *, digits: int = 6) -> str:
+    """An HTML table; the first column is left-aligned, floats get ``digits`` digits."""
     head = "".join(
         f'<th class="{"l" if i == 0 else ""}">{html.escape(h)}</th>' for i, h in enumerate(header)
     )
     body = "".join(
         "<tr>"
-        + "".join(f'<td class="{"l" if i == 0 else ""}">{_cell(v)}</td>' for i, v in enumerate(r))
+        + "".join(
+            f'<td class="{"l" if i == 0 else ""}">{_cell(v, digits)}</td>' for i, v in enumerate(r)
+        )
         + "</tr>"
         for r in rows
     )

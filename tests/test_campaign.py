@@ -1,6 +1,5 @@
 """Tests of rbctrl.campaign: seeding, executors (threads, Dask) and the progress line."""
 
-import io
 import pickle
 from concurrent.futures import ThreadPoolExecutor
 
@@ -9,7 +8,7 @@ import pytest
 
 from rbctrl.baselines import PAPER_K
 from rbctrl.baselines import pd_gain as pd_gains
-from rbctrl.campaign import PlantSpec, Progress, run_campaign, sample_mass_plants
+from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
 from rbctrl.experiments import run_monte_carlo
 
 
@@ -40,12 +39,14 @@ def test_results_are_in_job_order():
     assert out == [x * x for x in range(10)]
 
 
-def test_progress_can_be_silenced():
-    """A silenced progress printer writes nothing; an enabled one reports the count."""
-    quiet, loud = io.StringIO(), io.StringIO()
-    Progress(2, enabled=False, stream=quiet).update(2)
-    Progress(2, label="mc", stream=loud).update(2)
-    assert quiet.getvalue() == "" and "mc: 2/2" in loud.getvalue()
+def test_progress_can_be_silenced(capsys):
+    """A silenced campaign writes nothing; an enabled one reports its label and count."""
+    with ThreadPoolExecutor(1) as ex:
+        run_campaign(_square, range(2), executor=ex, progress=False, label="mc")
+        assert capsys.readouterr().err == ""
+        run_campaign(_square, range(2), executor=ex, progress=True, label="mc")
+    err = capsys.readouterr().err
+    assert "mc" in err and "2/2" in err
 
 
 def test_monte_carlo_on_dask_equals_serial(rr):
