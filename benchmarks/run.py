@@ -1,16 +1,22 @@
 """Benchmarks measured side by side in one run; prints a table and writes JSON.
 
-Usage: python benchmarks/run.py [--quick] [--json FILE]
+Usage: python benchmarks/run.py [--quick] [--json FILE] [--markdown FILE] [--no-demo]
 
 Each row is {"name", "value", "unit", "baseline", "ratio"}: ``value`` and ``baseline`` are
 measured in this same run, so the ratio does not depend on the machine's speed.
+``--markdown`` writes the benchmarks page (``docs/benchmarks.md``) from the same run: the
+machine it ran on (CPU model, cores, BLAS; no host name), the rows, and the headline numbers
+of a demo run on the paper's arm taken from that run's ``results.json`` and ``design.json``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -104,14 +110,213 @@ def optional_rows(quick: bool) -> list[dict]:
     return rows
 
 
+_LMI_PROBE = """
+import json, sys, time
+from rbctrl.synthesis import synthesize, synthetic_vertices
+vs = synthetic_vertices(7, 16, 0)
+best = min(synthesize(vs).solve_time for _ in range(int(sys.argv[1])))
+print(json.dumps(best))
+"""
+
+
+def lmi_blas_threads(quick: bool) -> list[dict]:
+    """n = 7, 16 vertices: the default solve (the solver pins BLAS to one thread itself)
+    against the same solve in a process started with ``OPENBLAS_NUM_THREADS=1``, and
+    against the same solve with the pin lifted (BLAS threads as the process starts them)."""
+    from rbctrl.synthesis import synthesize, synthetic_vertices
+
+    repeat = 1 if quick else 3
+    vs = synthetic_vertices(7, 16, 0)
+    pinned = min(synthesize(vs).solve_time for _ in range(repeat))
+    unpinned = min(synthesize.__wrapped__(vs).solve_time for _ in range(repeat))
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    out = subprocess.run(
+        [sys.executable, "-c", _LMI_PROBE, str(repeat)],
+        env=env,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    env_one = float(json.loads(out.strip().splitlines()[-1]))
+    return [
+        {
+            "name": "lmi_n7_pinned_vs_env_1_thread",
+            "value": pinned,
+            "unit": "s",
+            "baseline": env_one,
+            "ratio": pinned / env_one,
+        },
+        {
+            "name": "lmi_n7_unpinned_vs_pinned",
+            "value": unpinned,
+            "unit": "s",
+            "baseline": pinned,
+            "ratio": unpinned / pinned,
+        },
+    ]
+
+
+def demo_numbers(quick: bool) -> dict:
+    """Run ``rbctrl demo`` on the paper's arm into a temporary folder; headline numbers."""
+    from rbctrl.demo import run_demo
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        run_demo(quick=quick, out=Path(tmp) / "out")
+        wall = time.perf_counter() - t0
+        results = json.loads((Path(tmp) / "out" / "results.json").read_text())
+        design = json.loads((Path(tmp) / "out" / "design.json").read_text())
+    return {"quick": quick, "wall_s": wall, "results": results, "design": design}
+
+
+def departures() -> dict:
+    """The measurements behind the README's "departs from the paper": how much of 10,000
+    fresh RR samples the paper's two-vertex polytope and the default box contain, and
+    Eq. (35) solved literally (``mode="paper"``) on the paper's polytope."""
+    import warnings
+
+    import numpy as np
+
+    from rbctrl.pipeline import run_uncertainty
+    from rbctrl.polytope import build_polytope
+    from rbctrl.synthesis import synthesize
+
+    unc = run_uncertainty("rr_planar", n_parameters=1000, n_states=100, seed=0)
+    paper = build_polytope(unc.samples, "paper")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        lit = synthesize(paper.vertices, mode="paper")
+    return {
+        "fresh_samples": len(unc.fresh.eta),
+        "coverage": dict(unc.coverage),
+        "n_vertices": dict(unc.n_vertices),
+        "paper_mode_gamma": lit.gamma,
+        "paper_mode_max_abs_K": float(np.abs(lit.K).max()),
+    }
+
+
+def machine() -> dict:
+    """What the numbers were measured on: CPU model, cores, Python, NumPy and BLAS."""
+    import platform
+
+    import numpy as np
+    from threadpoolctl import threadpool_info
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    blas = sorted(
+        {f"{i['internal_api']} {i.get('version') or ''}".strip() for i in threadpool_info()}
+    )
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "blas": ", ".join(blas),
+        "load_average": os.getloadavg() if hasattr(os, "getloadavg") else None,
+    }
+
+
+def _g(x: float) -> str:
+    return f"{x:.3g}"
+
+
+def markdown(rows: list[dict], mach: dict, demo: dict | None, dep: dict | None) -> str:
+    """The benchmarks page: machine, rows, and the demo's headline numbers."""
+    load = mach["load_average"]
+    lines = [
+        "# Benchmarks",
+        "",
+        "Generated by `python benchmarks/run.py --markdown docs/benchmarks.md`; do not edit.",
+        "Every ratio compares two measurements taken side by side in the same run.",
+        "",
+        f"Machine: {mach['cpu']}, {mach['cores']} cores, Python {mach['python']}, "
+        f"NumPy {mach['numpy']} ({mach['blas']})"
+        + (f", load average at the end {load[0]:.2f}" if load else "")
+        + ".",
+        "",
+        "| row | value | unit | baseline | ratio |",
+        "| --- | ---: | --- | ---: | ---: |",
+    ]
+    lines += [
+        f"| {r['name']} | {_g(r['value'])} | {r['unit']} | {_g(r['baseline'])} | {_g(r['ratio'])} |"
+        for r in rows
+    ]
+    if demo is not None:
+        res, des = demo["results"], demo["design"]
+        lines += [
+            "",
+            "## `rbctrl demo` on the paper's arm" + (" (quick)" if demo["quick"] else ""),
+            "",
+            f"Seed {res['seed']}, wall time {demo['wall_s']:.1f} s on the machine above.",
+            "",
+            "| claim | metric | PD | rbctrl H∞ | PD / H∞ | holds |",
+            "| --- | --- | ---: | ---: | ---: | --- |",
+        ]
+        for name, c in res["claims"].items():
+            lines.append(
+                f"| {name} | {c['metric']} | {_g(c['pd'])} | {_g(c['hinf'])} | "
+                f"{_g(c['ratio'])} | {'yes' if c['holds'] else 'no'} |"
+            )
+        lines += ["", "Design (`design.json`):", ""]
+        for key, value in _design_lines(des):
+            lines.append(f"- {key}: {value}")
+    if dep is not None:
+        lines += [
+            "",
+            "## Departures from the paper, measured",
+            "",
+            f"Coverage of {dep['fresh_samples']} fresh RR samples (seed 0):",
+            "",
+            "| polytope | vertices | coverage |",
+            "| --- | ---: | ---: |",
+        ]
+        for m, c in dep["coverage"].items():
+            lines.append(f"| {m} | {dep['n_vertices'][m]} | {100 * c:.1f} % |")
+        lines += [
+            "",
+            "Eq. (35) solved literally (C = I, D = 0, no region) on the paper's polytope: "
+            f"γ = {_g(dep['paper_mode_gamma'])} with max|K| = {_g(dep['paper_mode_max_abs_K'])}.",
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def _design_lines(des: dict) -> list[tuple[str, str]]:
+    ctrl, poly, ver = des["controller"], des["polytope"], des["verification"]
+    norms = ver["vertex_hinf_norms"]
+    return [
+        ("γ (LMI bound)", _g(ctrl["gamma"])),
+        ("solver", f"{ctrl['solver']} ({ctrl['status']}), solve {ctrl['solve_time']:.2f} s"),
+        ("max\\|K\\|", _g(max(abs(x) for row in ctrl["K"] for x in row))),
+        ("polytope", f"{poly['description']}; {poly['n_polytope_vertices']} vertices"),
+        ("coverage of fresh samples", f"{100 * poly['coverage']:.1f} %"),
+        ("worst vertex H∞ norm", _g(max(norms))),
+        (
+            f"fresh plants ({ver['fresh_samples']})",
+            f"{100 * ver['fresh_stable_fraction']:.1f} % stable, "
+            f"{100 * ver['fresh_within_gamma_fraction']:.1f} % within γ, "
+            f"worst norm {_g(ver['fresh_worst_norm'])}",
+        ),
+    ] + [(f"baseline {k}: worst vertex norm", _g(b["gamma"])) for k, b in des["baselines"].items()]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller problems")
     parser.add_argument("--json", type=Path, help="write the results here")
+    parser.add_argument("--markdown", type=Path, help="write the benchmarks page here")
+    parser.add_argument("--no-demo", action="store_true", help="skip the demo run")
     args = parser.parse_args(argv)
     Robot.from_name("rr_planar")  # warm-up imports
     rows = [mc_batched_vs_naive("rr_planar", args.quick), mc_batched_vs_naive("ur5", args.quick)]
     rows += optional_rows(args.quick)
+    rows += lmi_blas_threads(args.quick)
     rows.append(campaign_scaling(args.quick))
     print(f"{'name':<32}{'value':>14}{'unit':>22}{'baseline':>14}{'ratio':>10}")
     for r in rows:
@@ -119,8 +324,21 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['name']:<32}{r['value']:>14.4g}{r['unit']:>22}"
             f"{r['baseline']:>14.4g}{r['ratio']:>10.3g}"
         )
+    mach = machine()
+    demo = None if args.no_demo else demo_numbers(args.quick)
+    dep = None if args.no_demo else departures()
     if args.json:
-        args.json.write_text(json.dumps({"results": rows}, indent=2) + "\n")
+        payload = {"machine": mach, "results": rows}
+        if demo is not None:
+            payload["demo"] = {k: demo[k] for k in ("quick", "wall_s")} | {
+                "claims": demo["results"]["claims"]
+            }
+        if dep is not None:
+            payload["departures"] = dep
+        args.json.write_text(json.dumps(payload, indent=2) + "\n")
+    if args.markdown:
+        args.markdown.parent.mkdir(parents=True, exist_ok=True)
+        args.markdown.write_text(markdown(rows, mach, demo, dep))
     return 0
 
 

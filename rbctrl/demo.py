@@ -30,10 +30,30 @@ DEPARTURES = [
     "that vary, which contains them (coverage above).",
     "LMI: Eq. (35) with C = I, D = 0 has no finite optimum (gamma -> 0 only as |K| -> inf); "
     "rbctrl adds a control penalty z = [x; rho u] and Chilali-Gahinet pole regions.",
-    "Tables 2-3: with Eq. (15) read literally (xi standard normal) eta spreads ~3x wider "
-    "than Table 2 and lambda = M^-1 (h - h_hat) is 3-4 orders above Table 3; the 'paper "
-    "reading' columns (sigma as a bound; gravity-only torque without M^-1) reproduce them.",
 ]
+
+
+def _spread(bounds: dict) -> np.ndarray:
+    return np.asarray(bounds["max"], dtype=float) - np.asarray(bounds["min"], dtype=float)
+
+
+def tables_departure(bounds: dict) -> str:
+    """The sentence on Tables 2-3, with the ratios measured in this run (RR arm only).
+
+    η: the median over entries of (our spread of η − I) / (Table 2's spread); λ: our
+    largest |λ| [rad/s²] over Table 3's largest |entry|, as an order of magnitude.
+    """
+    eta = _spread(bounds["eta"]) / np.maximum(_spread(TABLE2), 1e-300)
+    lam = np.max(np.abs([bounds["lambda"]["min"], bounds["lambda"]["max"]]))
+    lam_paper = np.max(np.abs([TABLE3["min"], TABLE3["max"]]))
+    orders = np.log10(lam / lam_paper)
+    return (
+        f"Tables 2-3: with Eq. (15) read literally (xi standard normal) eta spreads "
+        f"{np.median(eta[_spread(TABLE2) > 0]):.2g}x as wide as Table 2 (median over entries) "
+        f"and max|lambda| = max|M^-1 (h - h_hat)| is {orders:.2g} orders of magnitude above "
+        f"Table 3's; the 'paper reading' columns (sigma as a bound; gravity-only torque "
+        f"without M^-1) reproduce them."
+    )
 
 
 def _say(msg: str) -> None:
@@ -70,7 +90,7 @@ def run_demo(
     _say(f"[1/5] Monte Carlo of the error models: {n_par} parameter samples x {n_st} states")
     unc = run_uncertainty(robot, n_parameters=n_par, n_states=n_st, seed=seed, verbose=True)
     is_rr = unc.robot.name == "rr_planar"
-    _say("[2/5] polytope and robust H-infinity synthesis (LMI, Clarabel)")
+    _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
     design = run_design(unc.robot, unc=unc, seed=seed, out=out / "design.json")
     _say(design.summary())
     _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
@@ -214,7 +234,7 @@ def _sections(unc, design, sim, is_rr: bool, out: Path) -> list[Section]:
     )
     secs.append(s)
     s = Section("Where rbctrl departs from the paper")
-    for d in DEPARTURES:
+    for d in DEPARTURES + ([tables_departure(bounds)] if is_rr else []):
         s.text(d)
     secs.append(s)
     return secs

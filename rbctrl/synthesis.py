@@ -72,6 +72,7 @@ from rbctrl.synthesis_result import (
     SynthesisResult,
     certify_solution,
 )
+from rbctrl.threads import single_blas_thread
 from rbctrl.weights import DEFAULT_WEIGHTS, Weights
 
 if TYPE_CHECKING:  # re-exported lazily by __getattr__ below
@@ -154,6 +155,7 @@ def _check_vertices(vertices) -> tuple[Vertex, ...]:
     return vs
 
 
+@single_blas_thread
 def synthesize(
     vertices: Sequence[Vertex],
     *,

@@ -85,10 +85,13 @@ def find_chromium() -> str | None:
 
 
 def require_chromium() -> str:
-    """Path of a Chromium binary; skips the calling test when there is none."""
+    """Path of a Chromium binary; skips the calling test when there is none (fails in CI)."""
     found = find_chromium()
     if found is None:
-        pytest.skip("no chromium binary installed (apt-get install chromium)")
+        reason = "no chromium binary installed (apt-get install chromium)"
+        if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+            pytest.fail(f"CI=true forbids skipping a browser test: {reason}")
+        pytest.skip(reason)
     return found
 
 

@@ -120,7 +120,7 @@ def test_html_table_formats_and_checks_rows():
 
 @pytest.mark.slow
 def test_kernel_is_this_interpreter(tmp_path):
-    """The notebooks' python3 kernel is this interpreter and imports rbctrl from this repo."""
+    """The notebooks' python3 kernel is this interpreter and imports the tests' rbctrl."""
     nb = nbformat.v4.new_notebook()
     nb.cells = [
         nbformat.v4.new_code_cell(
@@ -131,7 +131,6 @@ def test_kernel_is_this_interpreter(tmp_path):
     exe, mod = "".join(_outputs(nb, "text")).split()
     assert Path(exe).resolve() == Path(sys.executable).resolve()
     assert Path(mod).resolve() == Path(rbctrl.__file__).resolve()
-    assert Path(mod).resolve().is_relative_to(REPO)
 
 
 @pytest.mark.slow

@@ -22,9 +22,10 @@ from rbctrl.errors import (
     UrdfValueError,
     UrdfXmlError,
 )
+from rbctrl.robots import example_robot_data_share
 from rbctrl.urdf_checks import MAX_JOINTS, MAX_URDF_BYTES, UrdfReport, validate_urdf
 
-SHARE = Path("/work/venv/lib/python3.11/site-packages/cmeel.prefix/share")
+SHARE = example_robot_data_share()
 ROBOTS = SHARE / "example-robot-data" / "robots"
 RR_PLANAR = Path(__file__).resolve().parents[1] / "urdf" / "rr_planar.urdf"
 REQUIRED = [

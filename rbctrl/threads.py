@@ -1,0 +1,34 @@
+"""BLAS threads pinned to one while rbctrl's dense linear algebra runs.
+
+The interior-point solver factorises many small (≲ 300 × 300) matrices in a row. On a
+2-core machine shared with other work, a threaded BLAS spends more time waking and
+synchronising its threads than computing, and the solve time then depends on the load of
+the machine. :func:`single_blas_thread` limits every BLAS library loaded in the process to
+one thread for the duration of a call (threadpoolctl, scoped: the previous limits are
+restored afterwards, also when the call raises). The side-by-side measurement is a row of
+``benchmarks/run.py``.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
+
+from threadpoolctl import threadpool_limits
+
+__all__ = ["single_blas_thread"]
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def single_blas_thread(func: Callable[P, R]) -> Callable[P, R]:
+    """Decorate ``func`` so that it runs with every BLAS thread pool limited to one thread."""
+
+    @functools.wraps(func)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+        with threadpool_limits(limits=1, user_api="blas"):
+            return func(*args, **kwargs)
+
+    return wrapper
