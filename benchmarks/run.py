@@ -125,19 +125,20 @@ def lmi_blas_threads(quick: bool) -> list[dict]:
     against the same solve with the pin lifted (BLAS threads as the process starts them)."""
     from rbctrl.synthesis import synthesize, synthetic_vertices
 
-    repeat = 1 if quick else 3
     vs = synthetic_vertices(7, 16, 0)
-    pinned = min(synthesize(vs).solve_time for _ in range(repeat))
-    unpinned = min(synthesize.__wrapped__(vs).solve_time for _ in range(repeat))
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    out = subprocess.run(
-        [sys.executable, "-c", _LMI_PROBE, str(repeat)],
-        env=env,
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout
-    env_one = float(json.loads(out.strip().splitlines()[-1]))
+    pinned = unpinned = env_one = float("inf")
+    for _ in range(2 if quick else 3):  # interleaved, so a change of load hits all three
+        pinned = min(pinned, synthesize(vs).solve_time)
+        unpinned = min(unpinned, synthesize.__wrapped__(vs).solve_time)
+        out = subprocess.run(
+            [sys.executable, "-c", _LMI_PROBE, "1"],
+            env=env,
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
+        env_one = min(env_one, float(json.loads(out.strip().splitlines()[-1])))
     return [
         {
             "name": "lmi_n7_pinned_vs_env_1_thread",

@@ -3,8 +3,8 @@
 The interior-point solver factorises many small (≲ 300 × 300) matrices in a row. On a
 2-core machine shared with other work, a threaded BLAS spends more time waking and
 synchronising its threads than computing, and the solve time then depends on the load of
-the machine. :func:`single_blas_thread` limits every BLAS library loaded in the process to
-one thread for the duration of a call (threadpoolctl, scoped: the previous limits are
+the machine. :func:`single_blas_thread` limits every BLAS and OpenMP thread pool loaded in
+the process to one thread for the duration of a call (threadpoolctl, scoped: the previous limits are
 restored afterwards, also when the call raises). The side-by-side measurement is a row of
 ``benchmarks/run.py``.
 """
@@ -24,11 +24,11 @@ R = TypeVar("R")
 
 
 def single_blas_thread(func: Callable[P, R]) -> Callable[P, R]:
-    """Decorate ``func`` so that it runs with every BLAS thread pool limited to one thread."""
+    """Decorate ``func`` so that it runs with every BLAS and OpenMP pool limited to one thread."""
 
     @functools.wraps(func)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
-        with threadpool_limits(limits=1, user_api="blas"):
+        with threadpool_limits(limits=1):
             return func(*args, **kwargs)
 
     return wrapper

@@ -35,3 +35,18 @@ def test_quick_demo_certifies_and_reports_claims(quick_demo):
     assert set(claims) == {"circle_tracking", "disturbance_rejection", "mass_dispersion"}
     for c in claims.values():
         assert c["ratio"] == pytest.approx(c["pd"] / c["hinf"])
+
+
+def test_tables_sentence_is_computed_from_the_bounds():
+    """The Tables 2-3 sentence states the ratios of the bounds it is given, not fixed text."""
+    from rbctrl.demo import tables_departure
+    from rbctrl.paper import TABLE2, TABLE3
+
+    def scaled(t, k):
+        mid = (t["max"] + t["min"]) / 2
+        return {"min": mid + k * (t["min"] - mid), "max": mid + k * (t["max"] - mid)}
+
+    same = tables_departure({"eta": TABLE2, "lambda": TABLE3})
+    assert "spreads 1x as wide" in same and "is 0 orders" in same
+    wide = tables_departure({"eta": scaled(TABLE2, 3.0), "lambda": scaled(TABLE3, 1e3)})
+    assert "spreads 3x as wide" in wide and "is 3 orders" in wide
