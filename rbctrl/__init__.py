@@ -10,14 +10,13 @@ Sign convention, used everywhere: e = θᵈ − θ, x = [e; ė], u = −K x.
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
-
-from .animation import ExportInfo, Track, export_animation, render_html
-from .baselines import PAPER_K, closed_loop_gamma, pd_gain
-from .controller import ComputedTorque, closed_loop_poles
-from .cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
-from .design import Design, LoadedDesign, load_design, run_design
-from .errors import (
+from rbctrl._version import __version__
+from rbctrl.animation import ExportInfo, Track, export_animation, render_html
+from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.controller import ComputedTorque, closed_loop_poles
+from rbctrl.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
+from rbctrl.design import Design, LoadedDesign, load_design, run_design
+from rbctrl.errors import (
     DesignFileError,
     DivergenceError,
     ExportError,
@@ -33,18 +32,18 @@ from .errors import (
     UnsafePathError,
     UrdfError,
 )
-from .experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
-from .model import Robot
-from .pipeline import UncertaintyResult, run_uncertainty
-from .polytope import Polytope, Vertex, build_polytope, coverage, error_model
-from .regions import PoleRegion, region_violation
-from .runner import run_animate, run_simulate
-from .sampling import ErrorModelSamples, sample_error_models
-from .simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
-from .synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
-from .uncertainty import UncertainParameter, UncertaintySpec, default_spec, load_spec
-from .urdf_checks import UrdfReport, validate_urdf
-from .verification import SampleCheck, check_samples, hinf_norm
+from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.model import Robot
+from rbctrl.pipeline import UncertaintyResult, run_uncertainty
+from rbctrl.polytope import Polytope, Vertex, build_polytope, coverage, error_model
+from rbctrl.regions import PoleRegion, region_violation
+from rbctrl.runner import run_animate, run_simulate
+from rbctrl.sampling import ErrorModelSamples, sample_error_models
+from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
+from rbctrl.synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
+from rbctrl.uncertainty import UncertainParameter, UncertaintySpec, default_spec, load_spec
+from rbctrl.urdf_checks import UrdfReport, validate_urdf
+from rbctrl.verification import SampleCheck, check_samples, hinf_norm
 
 __all__ = [
     "PAPER_K",

@@ -34,8 +34,8 @@ import numpy as np
 import pinocchio as pin
 from meshcat.animation import Animation
 
+from rbctrl.core.io import write_atomic
 from rbctrl.errors import ExportError, InvalidInputError
-from rbctrl.io import write_atomic
 from rbctrl.recorder import RecorderWindow
 from rbctrl.visuals import Shape, robot_shapes, shape_material
 

@@ -20,9 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .checks import finite_scalar
-from .errors import InvalidInputError
-from .progress import Progress
+from rbctrl.core.checks import finite_scalar
+from rbctrl.core.progress import Progress
+from rbctrl.errors import InvalidInputError
 
 __all__ = ["PlantSpec", "cached_robot", "run_campaign", "sample_mass_plants"]
 
@@ -80,7 +80,7 @@ class PlantSpec:
 @functools.lru_cache(maxsize=8)
 def cached_robot(urdf: str, package_dirs: tuple[str, ...], tip, name):
     """Load a robot once per process."""
-    from .model import Robot
+    from rbctrl.model import Robot
 
     return Robot.from_urdf(urdf, package_dirs=list(package_dirs) or None, tip=tip, name=name)
 

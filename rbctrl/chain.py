@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import pinocchio as pin
 
-from .errors import ModelError
+from rbctrl.errors import ModelError
 
 __all__ = ["DEFAULT_LOCK_PATTERN", "frame_index", "reduce_to_chain"]
 

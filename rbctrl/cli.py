@@ -12,8 +12,8 @@ import os
 import sys
 from pathlib import Path
 
-from . import __version__
-from .errors import RbctrlError
+from rbctrl._version import __version__
+from rbctrl.errors import RbctrlError
 
 __all__ = ["main"]
 
@@ -108,8 +108,8 @@ def _robot_args(p: argparse.ArgumentParser) -> None:
 
 
 def _info(args) -> int:
-    from .info import robot_info, robot_info_text
-    from .model import Robot
+    from rbctrl.info import robot_info, robot_info_text
+    from rbctrl.model import Robot
 
     robot = Robot.from_name(args.robot)
     if args.json:
@@ -120,8 +120,8 @@ def _info(args) -> int:
 
 
 def _uncertainty(args) -> int:
-    from .io import write_json
-    from .pipeline import run_uncertainty
+    from rbctrl.core.io import write_json
+    from rbctrl.pipeline import run_uncertainty
 
     result = run_uncertainty(
         args.robot,
@@ -139,7 +139,7 @@ def _uncertainty(args) -> int:
 
 
 def _design(args) -> int:
-    from .design import run_design
+    from rbctrl.design import run_design
 
     design = run_design(
         args.robot,
@@ -163,7 +163,7 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
-    from .runner import run_simulate
+    from rbctrl.runner import run_simulate
 
     run_simulate(
         args.design,
@@ -180,7 +180,7 @@ def _simulate(args) -> int:
 
 
 def _animate(args) -> int:
-    from .runner import run_animate
+    from rbctrl.runner import run_animate
 
     info = run_animate(args.results, args.out, experiment=args.experiment)
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
@@ -188,7 +188,7 @@ def _animate(args) -> int:
 
 
 def _demo(args) -> int:
-    from .demo import run_demo
+    from rbctrl.demo import run_demo
 
     out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
     print(f"report: {out / 'report.html'}")

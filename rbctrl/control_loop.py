@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .errors import DivergenceError
+from rbctrl.errors import DivergenceError
 
 __all__ = ["check_divergence", "run_generic", "run_two_joint"]
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
-from .checks import as_matrix, finite_scalar
+from rbctrl.core.checks import as_matrix, finite_scalar
 
 __all__ = [
     "ComputedTorque",

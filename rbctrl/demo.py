@@ -14,13 +14,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .design import run_design
-from .io import write_json
-from .paper import TABLE1, TABLE2, TABLE3, TABLE4
-from .pipeline import run_uncertainty
-from .report import Section, matrix_html, table_html, write_report
-from .reproduction import paper_reading_tables
-from .runner import run_animate, run_simulate
+from rbctrl.core.io import write_json
+from rbctrl.design import run_design
+from rbctrl.paper import TABLE1, TABLE2, TABLE3, TABLE4
+from rbctrl.pipeline import run_uncertainty
+from rbctrl.report import Section, matrix_html, table_html, write_report
+from rbctrl.reproduction import paper_reading_tables
+from rbctrl.runner import run_animate, run_simulate
 
 __all__ = ["run_demo"]
 

@@ -14,17 +14,17 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__
-from .baselines import PAPER_K, closed_loop_gamma, pd_gain
-from .cutting_plane import synthesize_with_cuts
-from .errors import DesignFileError
-from .io import read_json, write_json
-from .model import Robot
-from .pipeline import UncertaintyResult, run_uncertainty
-from .polytope import Polytope, build_polytope, coverage
-from .regions import PoleRegion
-from .synthesis import DEFAULT_REGION, DEFAULT_WEIGHTS, SynthesisResult, Weights, synthesize
-from .verification import SampleCheck, check_samples
+from rbctrl._version import __version__
+from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.core.io import read_json, write_json
+from rbctrl.cutting_plane import synthesize_with_cuts
+from rbctrl.errors import DesignFileError
+from rbctrl.model import Robot
+from rbctrl.pipeline import UncertaintyResult, run_uncertainty
+from rbctrl.polytope import Polytope, build_polytope, coverage
+from rbctrl.regions import PoleRegion
+from rbctrl.synthesis import DEFAULT_REGION, DEFAULT_WEIGHTS, SynthesisResult, Weights, synthesize
+from rbctrl.verification import SampleCheck, check_samples
 
 __all__ = ["CONVENTION", "REQUIRED_KEYS", "Design", "LoadedDesign", "load_design", "run_design"]
 

@@ -11,9 +11,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .controller import ComputedTorque, check_gains
-from .errors import InvalidInputError
-from .trajectories import Circle, planar_rr
+from rbctrl.controller import ComputedTorque, check_gains
+from rbctrl.errors import InvalidInputError
+from rbctrl.trajectories import Circle, planar_rr
 
 __all__ = [
     "build_controllers",

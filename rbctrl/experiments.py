@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .experiment_setup import (
+from rbctrl.experiment_setup import (
     build_controllers,
     default_circle,
     jsonable,
@@ -35,10 +35,10 @@ from .experiment_setup import (
     start_or,
     step_goal,
 )
-from .metrics import Metrics, compute_metrics
-from .montecarlo import MonteCarloResult, run_monte_carlo
-from .simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
-from .trajectories import Hold, JointStep, circle_trajectory
+from rbctrl.metrics import Metrics, compute_metrics
+from rbctrl.montecarlo import MonteCarloResult, run_monte_carlo
+from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
+from rbctrl.trajectories import Hold, JointStep, circle_trajectory
 
 __all__ = [
     "CIRCLE_NOISE",

@@ -20,7 +20,7 @@ import defusedxml.ElementTree as ET
 import numpy as np
 import pinocchio as pin
 
-from .errors import ModelError
+from rbctrl.errors import ModelError
 
 __all__ = ["LinkParameters", "link_parameters"]
 

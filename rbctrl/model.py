@@ -23,11 +23,11 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .chain import frame_index, reduce_to_chain
-from .checks import as_vector
-from .errors import InvalidInputError, ModelError
-from .inertials import LinkParameters, link_parameters
-from .robots import locate_robot
+from rbctrl.chain import frame_index, reduce_to_chain
+from rbctrl.core.checks import as_vector
+from rbctrl.errors import InvalidInputError, ModelError
+from rbctrl.inertials import LinkParameters, link_parameters
+from rbctrl.robots import locate_robot
 
 __all__ = ["Robot"]
 
@@ -110,8 +110,8 @@ class Robot:
         """
         import hashlib
 
-        from .urdf_checks import validate_urdf
-        from .urdf_paths import read_untrusted_file
+        from rbctrl.urdf_checks import validate_urdf
+        from rbctrl.urdf_paths import read_untrusted_file
 
         path = Path(path).expanduser().absolute()
         report = validate_urdf(path, package_dirs=package_dirs)
@@ -146,7 +146,7 @@ class Robot:
     @classmethod
     def from_example(cls, name: str, **kwargs) -> Robot:
         """Load an arm shipped by example-robot-data (``"ur5"``, ``"panda"``, ``"kinova"``, …)."""
-        from .robots import EXAMPLE_ROBOTS
+        from rbctrl.robots import EXAMPLE_ROBOTS
 
         if name not in EXAMPLE_ROBOTS:
             raise ModelError(
@@ -340,7 +340,7 @@ class Robot:
             damping: Joint name → new viscous coefficient [N·m·s/rad].
             friction: Joint name → new Coulomb torque [N·m].
         """
-        from .perturb import perturbed_copy
+        from rbctrl.perturb import perturbed_copy
 
         return perturbed_copy(self, mass_scale or {}, damping or {}, friction or {})
 

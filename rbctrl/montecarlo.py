@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .campaign import PlantSpec, run_campaign, sample_mass_plants
-from .controller import ComputedTorque
-from .experiment_setup import build_controllers, jsonable, start_or, step_goal
-from .metrics import compute_metrics
-from .simulation import simulate
-from .trajectories import JointStep
+from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.controller import ComputedTorque
+from rbctrl.experiment_setup import build_controllers, jsonable, start_or, step_goal
+from rbctrl.metrics import compute_metrics
+from rbctrl.simulation import simulate
+from rbctrl.trajectories import JointStep
 
 __all__ = ["MonteCarloResult", "run_monte_carlo"]
 

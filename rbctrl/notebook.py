@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InvalidInputError
-from .report import table_html
+from rbctrl.errors import InvalidInputError
+from rbctrl.report import table_html
 
 __all__ = ["html_table", "inline_html", "quick_mode"]
 

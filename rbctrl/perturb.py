@@ -7,8 +7,8 @@ from collections.abc import Mapping
 import numpy as np
 import pinocchio as pin
 
-from .checks import finite_scalar
-from .errors import InvalidInputError
+from rbctrl.core.checks import finite_scalar
+from rbctrl.errors import InvalidInputError
 
 __all__ = ["perturbed_copy"]
 
@@ -25,7 +25,7 @@ def perturbed_copy(
     by its factor s, i.e. its mass changes at a fixed centre of mass; the body inertia of the
     joint carrying it becomes π_body + (s − 1) π_l.
     """
-    from .model import Robot
+    from rbctrl.model import Robot
 
     links = {lp.link: lp for lp in robot.links}
     model = pin.Model(robot.model)

@@ -9,13 +9,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .model import Robot
-from .polytope import build_polytope, coverage
-from .progress import Progress
-from .robots import locate_robot
-from .sampling import ErrorModelSamples, sample_error_models
-from .tables import bounds_table
-from .uncertainty import UncertaintySpec, load_spec
+from rbctrl.core.progress import Progress
+from rbctrl.model import Robot
+from rbctrl.polytope import build_polytope, coverage
+from rbctrl.robots import locate_robot
+from rbctrl.sampling import ErrorModelSamples, sample_error_models
+from rbctrl.tables import bounds_table
+from rbctrl.uncertainty import UncertaintySpec, load_spec
 
 __all__ = ["UncertaintyResult", "fresh_seed", "load_robot_and_spec", "run_uncertainty"]
 

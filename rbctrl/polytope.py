@@ -12,8 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linprog
 
-from .errors import PolytopeError
-from .vertex import Vertex, error_model
+from rbctrl.errors import PolytopeError
+from rbctrl.vertex import Vertex, error_model
 
 __all__ = [
     "AffineBox",

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .io import write_atomic
+from rbctrl.core.io import write_atomic
 
 __all__ = ["Section", "matrix_html", "render_report", "table_html", "write_report"]
 

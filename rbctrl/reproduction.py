@@ -22,8 +22,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .sampling import sample_error_models
-from .uncertainty import UncertaintySpec
+from rbctrl.sampling import sample_error_models
+from rbctrl.uncertainty import UncertaintySpec
 
 __all__ = ["paper_reading_tables"]
 

@@ -13,7 +13,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import ModelError
+from rbctrl.errors import ModelError
 
 __all__ = [
     "BUNDLED_ROBOTS",

@@ -13,13 +13,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__
-from .animation import ExportInfo, Track, export_animation
-from .design import LoadedDesign, load_design
-from .errors import DesignFileError, SimulationError
-from .experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
-from .io import read_json, write_atomic, write_json
-from .plots import (
+from rbctrl._version import __version__
+from rbctrl.animation import ExportInfo, Track, export_animation
+from rbctrl.core.io import read_json, write_atomic, write_json
+from rbctrl.design import LoadedDesign, load_design
+from rbctrl.errors import DesignFileError, SimulationError
+from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.plots import (
     plot_circle,
     plot_disturbance_error,
     plot_disturbance_torque,
@@ -84,7 +84,7 @@ def run_simulate(
         out: Folder for results.json, figures/ and trajectories.npz.
         executor: ``concurrent.futures.Executor`` for the Monte Carlo campaign.
     """
-    from .simulation import SensorNoise
+    from rbctrl.simulation import SensorNoise
 
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = EXPERIMENTS if experiment == "all" else (experiment,)

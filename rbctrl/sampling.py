@@ -21,8 +21,8 @@ import numpy as np
 import pinocchio as pin
 from scipy.stats import norm, qmc
 
-from .errors import UncertaintyError
-from .uncertainty import UncertaintySpec
+from rbctrl.errors import UncertaintyError
+from rbctrl.uncertainty import UncertaintySpec
 
 __all__ = [
     "ErrorModelSamples",

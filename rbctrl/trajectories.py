@@ -18,8 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .checks import as_matrix, as_vector, finite_scalar
-from .errors import InvalidInputError, ModelError
+from rbctrl.core.checks import as_matrix, as_vector, finite_scalar
+from rbctrl.errors import InvalidInputError, ModelError
 
 __all__ = [
     "Circle",

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UncertaintyError
+from rbctrl.errors import UncertaintyError
 
 try:  # Python ≥ 3.11
     import tomllib

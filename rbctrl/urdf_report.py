@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from rbctrl.io import to_jsonable
+from rbctrl.core.io import to_jsonable
 
 __all__ = ["JointInfo", "LinkInfo", "UrdfReport"]
 

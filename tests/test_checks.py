@@ -1,11 +1,11 @@
-"""Tests of rbctrl.checks: validation of arrays at the public boundary."""
+"""Tests of rbctrl.core.checks: validation of arrays at the public boundary."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from rbctrl.checks import as_matrix, as_vector, finite_scalar
+from rbctrl.core.checks import as_matrix, as_vector, finite_scalar
 from rbctrl.errors import InvalidInputError
 
 

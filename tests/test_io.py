@@ -1,4 +1,4 @@
-"""Tests of rbctrl.io: atomic writes and JSON encoding."""
+"""Tests of rbctrl.core.io: atomic writes and JSON encoding."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import os
 import numpy as np
 import pytest
 
+from rbctrl.core.io import to_jsonable, write_atomic, write_json
 from rbctrl.errors import ExportError
-from rbctrl.io import to_jsonable, write_atomic, write_json
 
 
 def test_jsonable_values():

@@ -1,10 +1,10 @@
-"""Tests of rbctrl.progress: the stderr progress bar."""
+"""Tests of rbctrl.core.progress: the stderr progress bar."""
 
 from __future__ import annotations
 
 import io
 
-from rbctrl.progress import Progress
+from rbctrl.core.progress import Progress
 
 
 def test_bar_ends_with_a_newline_and_can_be_silenced():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import InvalidInputError
+from rbctrl.errors import InvalidInputError
 
 __all__ = ["as_matrix", "as_vector", "finite_scalar"]
 

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import ExportError
+from rbctrl.errors import ExportError
 
 __all__ = ["read_json", "to_jsonable", "write_atomic", "write_json"]
 
@@ -68,7 +68,7 @@ def write_json(path: str | os.PathLike[str], obj: Any) -> Path:
 
 def read_json(path: str | os.PathLike[str], *, what: str = "file") -> dict:
     """Read a JSON object, raising :class:`~rbctrl.errors.DesignFileError` on failure."""
-    from .errors import DesignFileError
+    from rbctrl.errors import DesignFileError
 
     path = Path(path)
     try:
