@@ -42,7 +42,7 @@ from rbctrl.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
 from rbctrl.uncertainty import UncertainParameter, UncertaintySpec, default_spec, load_spec
-from rbctrl.urdf_checks import UrdfReport, validate_urdf
+from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
 from rbctrl.verification import SampleCheck, check_samples, hinf_norm
 
 __all__ = [

@@ -18,7 +18,7 @@ The shapes themselves come from :mod:`rbctrl.visuals`, which also enforces the n
 rule: mesh triangles are taken from the geometry Pinocchio already loaded, never from a
 file (textures are dropped; colours kept: URDF material or the track's colour), and a mesh
 whose source file lies outside ``allowed_roots`` (folders, or exact files such as
-``rbctrl.urdf_checks.validate_urdf(...).mesh_files``) raises
+``rbctrl.urdf_safety.checks.validate_urdf(...).mesh_files``) raises
 :class:`~rbctrl.errors.UnsafePathError` before anything is written.
 """
 

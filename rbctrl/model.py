@@ -105,13 +105,13 @@ class Robot:
             name: Robot name (default: the URDF's ``<robot name>``).
 
         Raises:
-            UrdfError: The file fails validation (see :mod:`rbctrl.urdf_checks`).
+            UrdfError: The file fails validation (see :mod:`rbctrl.urdf_safety.checks`).
             ModelError: Branching tree without ``tip``, unknown joints, singular M.
         """
         import hashlib
 
-        from rbctrl.urdf_checks import validate_urdf
-        from rbctrl.urdf_paths import read_untrusted_file
+        from rbctrl.urdf_safety.checks import validate_urdf
+        from rbctrl.urdf_safety.paths import read_untrusted_file
 
         path = Path(path).expanduser().absolute()
         report = validate_urdf(path, package_dirs=package_dirs)

@@ -12,7 +12,7 @@ already loaded (coal ``BVHModel`` / ``Convex``), never from a file read by this 
 so textures and DAE ``<init_from>`` images are dropped (colours kept). Before a mesh is
 used, :func:`check_mesh_file` requires the real path of its source file to lie in the
 allowed roots (folders, or exact files such as
-``rbctrl.urdf_checks.validate_urdf(...).mesh_files``); otherwise
+``rbctrl.urdf_safety.checks.validate_urdf(...).mesh_files``); otherwise
 :class:`~rbctrl.errors.UnsafePathError` is raised.
 """
 

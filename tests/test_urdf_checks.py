@@ -1,4 +1,4 @@
-"""Tests of rbctrl.urdf_checks: every refusal raises its exact error class and names the element."""
+"""Tests of rbctrl.urdf_safety.checks: each refusal raises its error class, names the element."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ from rbctrl.errors import (
     UrdfValueError,
     UrdfXmlError,
 )
-from rbctrl.urdf_checks import MAX_JOINTS, MAX_URDF_BYTES, UrdfReport, validate_urdf
+from rbctrl.urdf_safety.checks import MAX_JOINTS, MAX_URDF_BYTES, UrdfReport, validate_urdf
 
 SHARE = Path("/work/venv/lib/python3.11/site-packages/cmeel.prefix/share")
 ROBOTS = SHARE / "example-robot-data" / "robots"
@@ -349,7 +349,7 @@ def test_missing_inertia_attribute(tmp_path):
 
 def test_triangle_tolerance_boundary(tmp_path):
     """A triangle violation of 0.1 INERTIA_RTOL·tr(J) passes and one of 10·INERTIA_RTOL fails."""
-    from rbctrl.urdf_checks import INERTIA_RTOL
+    from rbctrl.urdf_safety.checks import INERTIA_RTOL
 
     for factor, ok in ((0.1, True), (10.0, False)):
         # λ = (1, 1, 2 + δ): tr = 4 + δ, violation δ
@@ -507,7 +507,7 @@ def test_unrealisable_inertias_fail(moments, excess, quat, negative):
 
 def test_deep_nesting_refused(tmp_path):
     """XML nested deeper than MAX_XML_DEPTH is refused (tinyxml parsers recurse per level)."""
-    from rbctrl.urdf_checks import MAX_XML_DEPTH
+    from rbctrl.urdf_safety.checks import MAX_XML_DEPTH
 
     deep = "<x>" * MAX_XML_DEPTH + "</x>" * MAX_XML_DEPTH
     refuses(UrdfXmlError, write(tmp_path, urdf([link("base", deep), link("arm")])), "<x>")
@@ -515,7 +515,7 @@ def test_deep_nesting_refused(tmp_path):
 
 def test_element_flood_refused(tmp_path):
     """More than MAX_XML_ELEMENTS elements are refused before any per-element check."""
-    from rbctrl.urdf_checks import MAX_XML_ELEMENTS
+    from rbctrl.urdf_safety.checks import MAX_XML_ELEMENTS
 
     flood = "<material name='m'/>" * MAX_XML_ELEMENTS
     refuses(UrdfXmlError, write(tmp_path, urdf([link("base"), link("arm"), flood])), "elements")

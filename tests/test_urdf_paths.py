@@ -1,4 +1,4 @@
-"""Tests of rbctrl.urdf_paths: mesh files stay inside the robot's own package."""
+"""Tests of rbctrl.urdf_safety.paths: mesh files stay inside the robot's own package."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from rbctrl.errors import UnsafePathError, UrdfFileError
-from rbctrl.urdf_checks import validate_urdf
-from rbctrl.urdf_paths import infer_package_dirs, resolve_mesh_path
+from rbctrl.urdf_safety.checks import validate_urdf
+from rbctrl.urdf_safety.paths import infer_package_dirs, resolve_mesh_path
 
 GAZEBO = (
     '<gazebo><plugin name="c" filename="/usr/lib/libgazebo_ros_control.so"/></gazebo>'

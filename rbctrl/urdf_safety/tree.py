@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 
 from rbctrl.errors import UrdfJointTypeError, UrdfStructureError
-from rbctrl.urdf_report import JointInfo
+from rbctrl.urdf_safety.report import JointInfo
 
 __all__ = ["ALLOWED_JOINT_TYPES", "check_joint_type", "check_mimics", "check_tree"]
 

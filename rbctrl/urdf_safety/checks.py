@@ -19,11 +19,11 @@ mesh files confined to the robot's package                   :class:`UnsafePathE
 (missing mesh file: :class:`UrdfFileError`)
 =========================================================  ================================
 
-This module reads the file and its meshes through :mod:`rbctrl.urdf_paths`, parses the
-XML and walks the elements; :mod:`rbctrl.urdf_tree` checks joint types and the kinematic
-tree; :mod:`rbctrl.urdf_values` checks every number, including the physical
+This module reads the file and its meshes through :mod:`rbctrl.urdf_safety.paths`, parses the
+XML and walks the elements; :mod:`rbctrl.urdf_safety.tree` checks joint types and the kinematic
+tree; :mod:`rbctrl.urdf_safety.values` checks every number, including the physical
 realisability of inertias (Wensing, Kim & Slotine (2017)). The result is a
-:class:`~rbctrl.urdf_report.UrdfReport`.
+:class:`~rbctrl.urdf_safety.report.UrdfReport`.
 """
 
 from __future__ import annotations
@@ -38,16 +38,16 @@ import defusedxml
 import defusedxml.ElementTree as DET
 
 from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
-from rbctrl.urdf_paths import (
+from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
     package_name,
     read_untrusted_file,
     resolve_mesh_path,
 )
-from rbctrl.urdf_report import JointInfo, LinkInfo, UrdfReport
-from rbctrl.urdf_tree import check_joint_type, check_mimics, check_tree
-from rbctrl.urdf_values import (
+from rbctrl.urdf_safety.report import JointInfo, LinkInfo, UrdfReport
+from rbctrl.urdf_safety.tree import check_joint_type, check_mimics, check_tree
+from rbctrl.urdf_safety.values import (
     INERTIA_RTOL,
     check_axis,
     check_inertia,
@@ -90,7 +90,8 @@ def validate_urdf(
             ``example-robot-data/``), searched for ``package://NAME/...`` meshes. ``None``
             infers them from the URDF's location only: for ``package://NAME``, the parent of
             the nearest enclosing folder named ``NAME`` (see
-            :func:`rbctrl.urdf_paths.infer_package_dirs`). ``ROS_PACKAGE_PATH`` is never read.
+            :func:`rbctrl.urdf_safety.paths.infer_package_dirs`). ``ROS_PACKAGE_PATH`` is
+            never read.
 
     Returns:
         A :class:`UrdfReport`; pass ``report.package_dirs`` on to Pinocchio explicitly.

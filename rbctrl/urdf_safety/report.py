@@ -1,4 +1,4 @@
-"""What :func:`rbctrl.urdf_checks.validate_urdf` reports about a URDF it accepted.
+"""What :func:`rbctrl.urdf_safety.checks.validate_urdf` reports about a URDF it accepted.
 
 Frozen, JSON-serialisable records: one :class:`JointInfo` per ``<joint>``, one
 :class:`LinkInfo` per ``<link>`` (both in document order), gathered in a

@@ -1,0 +1,1 @@
+"""rbctrl.urdf_safety."""
