@@ -33,7 +33,7 @@ from rbctrl.errors import (
     UrdfError,
 )
 from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
-from rbctrl.model import Robot
+from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope import Polytope, Vertex, build_polytope, coverage, error_model
 from rbctrl.regions import PoleRegion, region_violation

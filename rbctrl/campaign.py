@@ -66,7 +66,7 @@ class PlantSpec:
         return PlantSpec(self.urdf, self.package_dirs, self.tip, self.name)
 
     def build(self):
-        """The :class:`~rbctrl.model.Robot` (nominal cached per process, then perturbed)."""
+        """The :class:`~rbctrl.model.robot.Robot` (nominal cached per process, then perturbed)."""
         robot = cached_robot(self.urdf, self.package_dirs, self.tip, self.name)
         if not (self.mass_scale or self.damping or self.friction):
             return robot
@@ -80,7 +80,7 @@ class PlantSpec:
 @functools.lru_cache(maxsize=8)
 def cached_robot(urdf: str, package_dirs: tuple[str, ...], tip, name):
     """Load a robot once per process."""
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
 
     return Robot.from_urdf(urdf, package_dirs=list(package_dirs) or None, tip=tip, name=name)
 

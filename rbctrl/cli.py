@@ -108,8 +108,8 @@ def _robot_args(p: argparse.ArgumentParser) -> None:
 
 
 def _info(args) -> int:
-    from rbctrl.info import robot_info, robot_info_text
-    from rbctrl.model import Robot
+    from rbctrl.model.info import robot_info, robot_info_text
+    from rbctrl.model.robot import Robot
 
     robot = Robot.from_name(args.robot)
     if args.json:

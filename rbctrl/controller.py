@@ -69,7 +69,7 @@ class ComputedTorque:
     """The computed-torque law of Eq. (10) with the identified (nominal) model.
 
     Attributes:
-        robot: The identified model M̂, ĥ (a :class:`~rbctrl.model.Robot`).
+        robot: The identified model M̂, ĥ (a :class:`~rbctrl.model.robot.Robot`).
         K: Gain [K_p, K_d], shape (n, 2n), convention u = −K x.
         saturate: Clip τ to ± the URDF effort limits [N·m].
         v_eps: Stiction band of the friction compensation [rad/s].

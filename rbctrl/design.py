@@ -19,7 +19,7 @@ from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.core.io import read_json, write_json
 from rbctrl.cutting_plane import synthesize_with_cuts
 from rbctrl.errors import DesignFileError
-from rbctrl.model import Robot
+from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope import Polytope, build_polytope, coverage
 from rbctrl.regions import PoleRegion

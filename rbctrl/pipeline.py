@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rbctrl.core.progress import Progress
-from rbctrl.model import Robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 from rbctrl.polytope import build_polytope, coverage
-from rbctrl.robots import locate_robot
 from rbctrl.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.tables import bounds_table
 from rbctrl.uncertainty import UncertaintySpec, load_spec

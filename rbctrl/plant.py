@@ -34,7 +34,7 @@ class Plant:
     """RK4 steps of the true plant with the stick-slip check (numpy, any n).
 
     Args:
-        robot: True :class:`~rbctrl.model.Robot` (its F_v [N·m·s/rad], F_c [N·m]).
+        robot: True :class:`~rbctrl.model.robot.Robot` (its F_v [N·m·s/rad], F_c [N·m]).
         friction: ``"stick_slip"`` or ``"sign"`` (see the module docstring).
         v_eps: Stiction velocity band [rad/s]: |θ̇_i| ≤ v_eps makes joint i a candidate.
     """

@@ -139,7 +139,7 @@ def simulate(
     """Simulate the closed loop of ``controller`` on the true ``plant``.
 
     Args:
-        plant: True :class:`~rbctrl.model.Robot` (same joints as the controller's model).
+        plant: True :class:`~rbctrl.model.robot.Robot` (same joints as the controller's model).
         controller: :class:`ComputedTorque` built on the identified model.
         trajectory: Object with ``sample(t) -> (q_d, qd_d, qdd_d)``.
         duration: Horizon T [s]; ``dt`` must divide it.
@@ -218,7 +218,7 @@ def benchmark_simulation(duration: float = 10.0, dt: float = 1e-3, repeats: int 
         ``repeats``), ``pinocchio_floor_ratio`` (wall time over the time of the same
         Pinocchio calls alone: 4 ABA + 1 RNEA per tick), and the raw timings [s].
     """
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
     from rbctrl.paper import PAPER_K
     from rbctrl.trajectories import Circle, circle_trajectory, planar_rr
 

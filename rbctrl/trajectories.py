@@ -290,7 +290,7 @@ def clik(robot, path, t_grid, q0, *, damping: float = 1e-6, tol: float = 1e-11, 
     differs from J⁺(p̈ − J̇θ̇ᵈ) by a null-space term).
 
     Args:
-        robot: A :class:`~rbctrl.model.Robot` (position of its tip frame).
+        robot: A :class:`~rbctrl.model.robot.Robot` (position of its tip frame).
         path: Callable t → (p, ṗ, p̈), each (N, 3), e.g. :meth:`Circle.kinematics`.
         t_grid: Increasing times [s].
         q0: Initial guess (nq,).

@@ -8,7 +8,7 @@ import pytest
 @pytest.fixture(scope="session")
 def rr():
     """The bundled two-link arm of the paper (treat as read-only)."""
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
 
     return Robot.from_name("rr_planar")
 
@@ -16,7 +16,7 @@ def rr():
 @pytest.fixture(scope="session")
 def ur5():
     """UR5 from example-robot-data (treat as read-only)."""
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
 
     return Robot.from_name("ur5")
 

@@ -1,13 +1,13 @@
-"""Tests of rbctrl.chain: reduction to the controlled serial chain."""
+"""Tests of rbctrl.model.chain: reduction to the controlled serial chain."""
 
 from __future__ import annotations
 
 import pinocchio as pin
 import pytest
 
-from rbctrl.chain import frame_index, reduce_to_chain
 from rbctrl.errors import ModelError
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.chain import frame_index, reduce_to_chain
 
 
 @pytest.fixture(scope="module")

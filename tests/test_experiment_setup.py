@@ -13,7 +13,7 @@ from rbctrl.experiment_setup import (
     start_or,
     step_goal,
 )
-from rbctrl.model import Robot
+from rbctrl.model.robot import Robot
 from rbctrl.trajectories import planar_rr
 
 

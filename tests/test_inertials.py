@@ -1,4 +1,4 @@
-"""Tests of rbctrl.inertials: per-link dynamic parameters from the URDF."""
+"""Tests of rbctrl.model.inertials: per-link dynamic parameters from the URDF."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import pinocchio as pin
 import pytest
 
 from rbctrl.errors import ModelError
-from rbctrl.inertials import link_parameters
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.inertials import link_parameters
 
 
 def test_rr_point_masses():

@@ -1,11 +1,11 @@
-"""Tests of rbctrl.info: robot descriptions for people and programs."""
+"""Tests of rbctrl.model.info: robot descriptions for people and programs."""
 
 from __future__ import annotations
 
 import json
 
-from rbctrl.info import robot_info, robot_info_text
-from rbctrl.model import Robot
+from rbctrl.model.info import robot_info, robot_info_text
+from rbctrl.model.robot import Robot
 
 
 def test_info_matches_the_robot():

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rbctrl.metrics import compute_metrics, overshoot, settling_time, workspace_error
-from rbctrl.model import Robot
+from rbctrl.model.robot import Robot
 
 
 def test_settling_time_of_first_order_response():

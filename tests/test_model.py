@@ -1,4 +1,4 @@
-"""Tests of rbctrl.model: the Robot dynamics against closed forms and identities."""
+"""Tests of rbctrl.model.robot: the Robot dynamics against closed forms and identities."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rbctrl.errors import InvalidInputError, ModelError
-from rbctrl.model import Robot
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 
 M1, M2, L1, L2, G = 0.2504, 0.2498, 0.25, 0.25, 9.81
 FV = np.array([1.0034, 1.0018])

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import PolytopeError
-from rbctrl.model import Robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 from rbctrl.polytope import _points, build_polytope, coverage, in_hull
-from rbctrl.robots import locate_robot
 from rbctrl.sampling import sample_error_models
 from rbctrl.uncertainty import load_spec
 

@@ -1,11 +1,11 @@
-"""Tests of rbctrl.robots: locating the bundled arm and example-robot-data's arms."""
+"""Tests of rbctrl.model.catalogue: locating the bundled arm and example-robot-data's arms."""
 
 from __future__ import annotations
 
 import pytest
 
 from rbctrl.errors import ModelError
-from rbctrl.robots import EXAMPLE_ROBOTS, example_robot_data_share, locate_robot
+from rbctrl.model.catalogue import EXAMPLE_ROBOTS, example_robot_data_share, locate_robot
 
 
 def test_bundled_arm_has_its_uncertainty_file():

@@ -7,8 +7,8 @@ import pytest
 
 from rbctrl import sampling
 from rbctrl.errors import UncertaintyError
-from rbctrl.model import Robot
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 from rbctrl.sampling import link_dynamics, sample_error_models, sample_error_models_naive
 from rbctrl.uncertainty import default_spec, load_spec
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import UncertaintyError
-from rbctrl.model import Robot
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 from rbctrl.uncertainty import default_spec, load_spec
 
 

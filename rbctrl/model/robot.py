@@ -23,11 +23,12 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from rbctrl.chain import frame_index, reduce_to_chain
 from rbctrl.core.checks import as_vector
 from rbctrl.errors import InvalidInputError, ModelError
-from rbctrl.inertials import LinkParameters, link_parameters
-from rbctrl.robots import locate_robot
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.chain import frame_index, reduce_to_chain
+from rbctrl.model.inertials import LinkParameters, link_parameters
+from rbctrl.model.perturb import perturbed_copy
 
 __all__ = ["Robot"]
 
@@ -146,7 +147,7 @@ class Robot:
     @classmethod
     def from_example(cls, name: str, **kwargs) -> Robot:
         """Load an arm shipped by example-robot-data (``"ur5"``, ``"panda"``, ``"kinova"``, …)."""
-        from rbctrl.robots import EXAMPLE_ROBOTS
+        from rbctrl.model.catalogue import EXAMPLE_ROBOTS
 
         if name not in EXAMPLE_ROBOTS:
             raise ModelError(
@@ -340,8 +341,6 @@ class Robot:
             damping: Joint name → new viscous coefficient [N·m·s/rad].
             friction: Joint name → new Coulomb torque [N·m].
         """
-        from rbctrl.perturb import perturbed_copy
-
         return perturbed_copy(self, mass_scale or {}, damping or {}, friction or {})
 
     def __repr__(self) -> str:

@@ -19,14 +19,12 @@ def perturbed_copy(
     damping: Mapping[str, float],
     friction: Mapping[str, float],
 ):
-    """A copy of ``robot`` with link inertias scaled and joint friction replaced.
+    """A copy of a :class:`~rbctrl.model.robot.Robot`: link inertias scaled, friction replaced.
 
     A link's dynamic parameters π_l (mass, first moment, rotational inertia) are multiplied
     by its factor s, i.e. its mass changes at a fixed centre of mass; the body inertia of the
     joint carrying it becomes π_body + (s − 1) π_l.
     """
-    from rbctrl.model import Robot
-
     links = {lp.link: lp for lp in robot.links}
     model = pin.Model(robot.model)
     new_links = []
@@ -53,7 +51,7 @@ def perturbed_copy(
                 )
             idx = robot.model.idx_vs[robot.model.getJointId(name)]
             target[idx] = finite_scalar(val, f"{label} of {name}", low=0.0)
-    return Robot(
+    return type(robot)(
         model,
         name=robot.name,
         urdf_path=robot.urdf_path,

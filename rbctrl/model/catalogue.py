@@ -9,6 +9,7 @@ resolves inside it and nowhere else.
 from __future__ import annotations
 
 import importlib.metadata
+import importlib.resources
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,17 +54,31 @@ EXAMPLE_ROBOTS: dict[str, str] = {
     "xarm7": "xarm_description/urdf/xarm7.urdf",
 }
 
-#: Robots shipped inside rbctrl (``urdf/`` at the top of the repository).
+#: Robots shipped inside rbctrl (``urdf/`` at the top of the repository, installed as
+#: the data package ``rbctrl.bundled``).
 BUNDLED_ROBOTS: tuple[str, ...] = ("rr_planar",)
 
 
 def bundled_dir() -> Path:
-    """Folder holding the bundled URDFs (installed package or source tree)."""
-    here = Path(__file__).resolve().parent
-    for candidate in (here / "urdf", here.parent / "urdf"):
-        if (candidate / "rr_planar.urdf").is_file():
-            return candidate
-    raise ModelError("the bundled robot descriptions (urdf/) are not installed", value=str(here))
+    """Folder holding the bundled URDFs.
+
+    Installed, they are the data package ``rbctrl.bundled`` (the repository's top-level
+    ``urdf/`` folder, mapped by pyproject.toml); in a source checkout on ``sys.path`` they are
+    ``urdf/`` itself.
+    """
+    candidates = []
+    try:
+        candidates.append(importlib.resources.files("rbctrl.bundled").joinpath("rr_planar.urdf"))
+    except ModuleNotFoundError:
+        pass
+    candidates.append(Path(__file__).resolve().parents[2] / "urdf" / "rr_planar.urdf")
+    for candidate in candidates:
+        if candidate.is_file():
+            return Path(str(candidate)).parent
+    raise ModelError(
+        "the bundled robot descriptions (rbctrl.bundled) are not installed",
+        value=str(Path(__file__).resolve().parent),
+    )
 
 
 def example_robot_data_share() -> Path:
