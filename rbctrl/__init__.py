@@ -38,10 +38,10 @@ from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope import Polytope, Vertex, build_polytope, coverage, error_model
 from rbctrl.regions import PoleRegion, region_violation
 from rbctrl.runner import run_animate, run_simulate
-from rbctrl.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
-from rbctrl.uncertainty import UncertainParameter, UncertaintySpec, default_spec, load_spec
+from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
+from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
 from rbctrl.verification import SampleCheck, check_samples, hinf_norm
 

@@ -19,8 +19,8 @@ from rbctrl.design import run_design
 from rbctrl.paper import TABLE1, TABLE2, TABLE3, TABLE4
 from rbctrl.pipeline import run_uncertainty
 from rbctrl.report import Section, matrix_html, table_html, write_report
-from rbctrl.reproduction import paper_reading_tables
 from rbctrl.runner import run_animate, run_simulate
+from rbctrl.uncertainty.reproduction import paper_reading_tables
 
 __all__ = ["run_demo"]
 

@@ -13,9 +13,9 @@ from rbctrl.core.progress import Progress
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
 from rbctrl.polytope import build_polytope, coverage
-from rbctrl.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.tables import bounds_table
-from rbctrl.uncertainty import UncertaintySpec, load_spec
+from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
+from rbctrl.uncertainty.spec import UncertaintySpec, load_spec
 
 __all__ = ["UncertaintyResult", "fresh_seed", "load_robot_and_spec", "run_uncertainty"]
 
@@ -29,7 +29,7 @@ def load_robot_and_spec(robot_name, uncertainty=None) -> tuple[Robot, Uncertaint
     """The robot and its uncertainty spec.
 
     The spec is the given file, else ``<urdf stem>.uncertainty.toml`` beside the URDF (the
-    bundled RR arm ships Table 1 there), else :func:`rbctrl.uncertainty.default_spec`.
+    bundled RR arm ships Table 1 there), else :func:`rbctrl.uncertainty.spec.default_spec`.
     """
     robot = robot_name if isinstance(robot_name, Robot) else Robot.from_name(robot_name)
     if uncertainty is None:

@@ -235,7 +235,7 @@ def build_polytope(
     """Vertices of the error-model polytope from Monte Carlo samples.
 
     Args:
-        samples: :class:`rbctrl.sampling.ErrorModelSamples`.
+        samples: :class:`rbctrl.uncertainty.sampling.ErrorModelSamples`.
         method: ``"paper"`` (Eqs. 37–38), ``"box"`` (contains every sample), ``"pca"``
             (reduced), or ``"auto"``: the box when it fits ``max_vertices``, else a PCA box
             with at most :data:`AUTO_PCA_VERTICES` vertices.

@@ -9,8 +9,8 @@ from rbctrl.errors import PolytopeError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
 from rbctrl.polytope import _points, build_polytope, coverage, in_hull
-from rbctrl.sampling import sample_error_models
-from rbctrl.uncertainty import load_spec
+from rbctrl.uncertainty.sampling import sample_error_models
+from rbctrl.uncertainty.spec import load_spec
 
 
 @pytest.fixture(scope="module")

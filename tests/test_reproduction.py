@@ -1,4 +1,4 @@
-"""Tests of rbctrl.reproduction: the readings that reproduce the paper's Tables 2 and 3."""
+"""Tests of rbctrl.uncertainty.reproduction: the readings that reproduce Tables 2 and 3."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 
 from rbctrl.paper import TABLE2, TABLE3
 from rbctrl.pipeline import load_robot_and_spec
-from rbctrl.reproduction import paper_reading_tables
+from rbctrl.uncertainty.reproduction import paper_reading_tables
 
 
 def test_paper_readings_reproduce_tables_2_and_3():

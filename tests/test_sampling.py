@@ -1,16 +1,17 @@
-"""Tests of rbctrl.sampling: batched Latin-Hypercube Monte Carlo of η, λ, φ."""
+"""Tests of rbctrl.uncertainty.sampling: batched Latin-Hypercube Monte Carlo of η, λ, φ."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from rbctrl import sampling
 from rbctrl.errors import UncertaintyError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
-from rbctrl.sampling import link_dynamics, sample_error_models, sample_error_models_naive
-from rbctrl.uncertainty import default_spec, load_spec
+from rbctrl.uncertainty import sampling
+from rbctrl.uncertainty._reference import sample_error_models_naive
+from rbctrl.uncertainty.sampling import link_dynamics, sample_error_models
+from rbctrl.uncertainty.spec import default_spec, load_spec
 
 #: Table 4 of the paper: min and max of φ = M⁻¹ for 0 ≤ θ ≤ π.
 TABLE4_MIN = np.array([[32.0, -128.0], [-128.0, 64.0]])

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.uncertainty: the Eq. (15) parameter specification."""
+"""Tests of rbctrl.uncertainty.spec: the Eq. (15) parameter specification."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 from rbctrl.errors import UncertaintyError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
-from rbctrl.uncertainty import default_spec, load_spec
+from rbctrl.uncertainty.spec import default_spec, load_spec
 
 
 def write(tmp_path, text):

@@ -22,8 +22,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.sampling import sample_error_models
-from rbctrl.uncertainty import UncertaintySpec
+from rbctrl.uncertainty.sampling import sample_error_models
+from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = ["paper_reading_tables"]
 

@@ -8,8 +8,9 @@ is compared with the identified model M̂, ĥ (means) through Eqs. (12)–(13):
 The dynamic parameters enter linearly, so the joint-torque regressor is evaluated once per
 state and each link's share of M and h is kept; every parameter sample then costs one small
 matrix product plus a batched inverse (closed form for n = 2, batch-vectorised Gauss–Jordan up
-to n = 8). :func:`sample_error_models_naive`
-is the reference loop (one perturbed copy per sample, CRBA/RNEA per state).
+to n = 8). :func:`rbctrl.uncertainty._reference.sample_error_models_naive` is the
+cross-check used by the tests and benchmarks (one perturbed copy per sample, CRBA/RNEA per
+state).
 """
 
 from __future__ import annotations
@@ -18,11 +19,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 from scipy.stats import norm, qmc
 
 from rbctrl.errors import UncertaintyError
-from rbctrl.uncertainty import UncertaintySpec
+from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = [
     "ErrorModelSamples",
@@ -31,7 +31,6 @@ __all__ = [
     "draw_states",
     "link_dynamics",
     "sample_error_models",
-    "sample_error_models_naive",
 ]
 
 #: Refuse sampling requests whose kept samples would exceed this many bytes.
@@ -277,33 +276,4 @@ def sample_error_models(
         lam[sl] = np.einsum("skij,skj->ski", inv, dh)
         if progress is not None:
             progress(sl.stop, n_states)
-    return _pack(eta, lam, phi, q, v, xi, seed)
-
-
-def sample_error_models_naive(
-    robot, spec: UncertaintySpec, n_parameters: int, n_states: int, *, seed: int = 0
-) -> ErrorModelSamples:
-    """Reference loop: a perturbed copy per sample, CRBA and RNEA per state (slow)."""
-    xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
-        robot, spec, n_parameters, n_states, seed
-    )
-    links = [lp.link for lp in robot.links]
-    nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
-    for k in range(n_parameters):
-        plant = robot.perturbed(
-            mass_scale=dict(zip(links, scale[k])),
-            damping=dict(zip(robot.joint_names, viscous[k])),
-            friction=dict(zip(robot.joint_names, coulomb[k])),
-        )
-        model, data = plant.model, plant.data
-        for s in range(n_states):
-            M_hat, h_hat = nominal[s]
-            M = pin.crba(model, data, q[s])
-            M = np.triu(M) + np.triu(M, 1).T
-            h = pin.nonLinearEffects(model, data, q[s], v[s])
-            h = h + plant.viscous * v[s] + plant.coulomb * np.sign(v[s])
-            inv = np.linalg.inv(M)
-            phi[s, k] = inv
-            eta[s, k] = inv @ M_hat
-            lam[s, k] = inv @ (h - h_hat)
     return _pack(eta, lam, phi, q, v, xi, seed)
