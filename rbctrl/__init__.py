@@ -35,7 +35,8 @@ from rbctrl.errors import (
 from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
-from rbctrl.polytope import Polytope, Vertex, build_polytope, coverage, error_model
+from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
+from rbctrl.polytope.coverage import coverage
 from rbctrl.regions import PoleRegion, region_violation
 from rbctrl.runner import run_animate, run_simulate
 from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate

@@ -11,7 +11,7 @@ import numpy as np
 
 from rbctrl.errors import InvalidInputError
 from rbctrl.paper import PAPER_K
-from rbctrl.polytope import Vertex
+from rbctrl.polytope.build import Vertex
 from rbctrl.verification import closed_loop, hinf_norm
 
 __all__ = ["PAPER_K", "closed_loop_gamma", "pd_gain"]

@@ -1,6 +1,6 @@
 """Cutting planes: grow the polytope by the sampled models that violate the certificate.
 
-A reduced polytope (the PCA box of :mod:`rbctrl.polytope`) need not contain every sampled
+A reduced polytope (the PCA box of :mod:`rbctrl.polytope.build`) need not contain every sampled
 model (η_s, φ_s). The certificate of :func:`rbctrl.synthesis.synthesize` is Eq. (35) with a
 common W; divided by μ it reads, per model, with :math:`A_{cl} = A - B_sK`,
 :math:`C_{cl} = C - DK` and, after a Schur complement on the −I block,
@@ -34,7 +34,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.polytope import Vertex, error_model
+from rbctrl.polytope.build import Vertex, error_model
 from rbctrl.synthesis import synthesize
 from rbctrl.synthesis_result import SynthesisResult
 from rbctrl.weights import DEFAULT_WEIGHTS

@@ -21,7 +21,8 @@ from rbctrl.cutting_plane import synthesize_with_cuts
 from rbctrl.errors import DesignFileError
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
-from rbctrl.polytope import Polytope, build_polytope, coverage
+from rbctrl.polytope.build import Polytope, build_polytope
+from rbctrl.polytope.coverage import coverage
 from rbctrl.regions import PoleRegion
 from rbctrl.synthesis import DEFAULT_REGION, DEFAULT_WEIGHTS, SynthesisResult, Weights, synthesize
 from rbctrl.verification import SampleCheck, check_samples

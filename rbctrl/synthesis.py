@@ -64,7 +64,7 @@ import numpy as np
 from rbctrl import _sdp
 from rbctrl._program import build_program
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
-from rbctrl.polytope import Vertex
+from rbctrl.polytope.build import Vertex
 from rbctrl.regions import PoleRegion
 from rbctrl.synthesis_result import (
     BLOWUP_GAIN,

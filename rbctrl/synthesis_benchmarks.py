@@ -13,7 +13,7 @@ import itertools
 
 import numpy as np
 
-from rbctrl.polytope import Vertex, error_model
+from rbctrl.polytope.build import Vertex, error_model
 from rbctrl.synthesis import synthesize
 
 __all__ = ["benchmark_lmi", "benchmark_rows", "rr_box_vertices", "rr_mass", "synthetic_vertices"]

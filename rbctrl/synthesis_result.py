@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbctrl.errors import SolverError
-from rbctrl.polytope import Vertex
+from rbctrl.polytope.build import Vertex
 from rbctrl.regions import PoleRegion, region_violation
 from rbctrl.verification import closed_loop, hinf_norm
 from rbctrl.weights import Weights

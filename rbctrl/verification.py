@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.polytope import error_model
+from rbctrl.polytope.build import error_model
 
 __all__ = ["SampleCheck", "check_samples", "closed_loop", "hinf_norm"]
 

@@ -5,7 +5,7 @@ import pytest
 
 from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.errors import InvalidInputError
-from rbctrl.polytope import error_model
+from rbctrl.polytope.build import error_model
 from rbctrl.synthesis import Weights
 from rbctrl.verification import hinf_norm
 

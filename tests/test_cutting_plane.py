@@ -7,7 +7,7 @@ import pytest
 
 from rbctrl.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.errors import InvalidInputError
-from rbctrl.polytope import error_model
+from rbctrl.polytope.build import error_model
 from rbctrl.synthesis import Weights, synthesize
 from rbctrl.synthesis_benchmarks import rr_mass
 from rbctrl.verification import check_samples

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.polytope: vertex builders and coverage of fresh samples."""
+"""Tests of rbctrl.polytope.build: vertex builders and coverage of fresh samples."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import pytest
 from rbctrl.errors import PolytopeError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
-from rbctrl.polytope import _points, build_polytope, coverage, in_hull
+from rbctrl.polytope.build import _points, build_polytope
+from rbctrl.polytope.coverage import coverage, in_hull
 from rbctrl.uncertainty.sampling import sample_error_models
 from rbctrl.uncertainty.spec import load_spec
 

@@ -8,7 +8,7 @@ import pytest
 
 from rbctrl import _sdp
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
-from rbctrl.polytope import error_model
+from rbctrl.polytope.build import error_model
 from rbctrl.regions import PoleRegion, in_region, region_violation
 from rbctrl.synthesis import (
     REGION_RTOL,

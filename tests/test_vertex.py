@@ -1,10 +1,10 @@
-"""Tests of rbctrl.vertex: the error-dynamics model of one vertex, Eq. (13)."""
+"""Tests of rbctrl.polytope.vertex: the error-dynamics model of one vertex, Eq. (13)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.vertex import error_model
+from rbctrl.polytope.vertex import error_model
 
 
 def test_error_model_structure():
