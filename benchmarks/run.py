@@ -81,7 +81,7 @@ def optional_rows(quick: bool) -> list[dict]:
     """Rows of later layers (synthesis, simulation), when those are installed."""
     rows = []
     try:
-        from rbctrl.synthesis import benchmark_rows as lmi_rows
+        from bench_lmi import benchmark_rows as lmi_rows
     except ImportError:
         lmi_rows = None
     if lmi_rows is not None:

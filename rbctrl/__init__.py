@@ -14,7 +14,6 @@ from rbctrl._version import __version__
 from rbctrl.animation import ExportInfo, Track, export_animation, render_html
 from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.controller import ComputedTorque, closed_loop_poles
-from rbctrl.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.design import Design, LoadedDesign, load_design, run_design
 from rbctrl.errors import (
     DesignFileError,
@@ -37,14 +36,15 @@ from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
 from rbctrl.polytope.coverage import coverage
-from rbctrl.regions import PoleRegion, region_violation
 from rbctrl.runner import run_animate, run_simulate
 from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
-from rbctrl.synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
+from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
+from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
+from rbctrl.synthesis.regions import PoleRegion, region_violation
+from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
-from rbctrl.verification import SampleCheck, check_samples, hinf_norm
 
 __all__ = [
     "PAPER_K",

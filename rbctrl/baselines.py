@@ -12,7 +12,7 @@ import numpy as np
 from rbctrl.errors import InvalidInputError
 from rbctrl.paper import PAPER_K
 from rbctrl.polytope.build import Vertex
-from rbctrl.verification import closed_loop, hinf_norm
+from rbctrl.synthesis.verification import closed_loop, hinf_norm
 
 __all__ = ["PAPER_K", "closed_loop_gamma", "pd_gain"]
 
@@ -40,7 +40,8 @@ def closed_loop_gamma(K, vertices: Sequence[Vertex], weights) -> float:
     Args:
         K: Gain, shape (n, 2n).
         vertices: Polytope vertices.
-        weights: Object with ``matrices(n) -> (C, D)``, e.g. :class:`rbctrl.weights.Weights`.
+        weights: Object with ``matrices(n) -> (C, D)``, e.g.
+            :class:`rbctrl.synthesis.weights.Weights`.
     """
     K = np.asarray(K, dtype=float)
     vs = list(vertices)

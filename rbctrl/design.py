@@ -17,15 +17,21 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.core.io import read_json, write_json
-from rbctrl.cutting_plane import synthesize_with_cuts
 from rbctrl.errors import DesignFileError
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
-from rbctrl.regions import PoleRegion
-from rbctrl.synthesis import DEFAULT_REGION, DEFAULT_WEIGHTS, SynthesisResult, Weights, synthesize
-from rbctrl.verification import SampleCheck, check_samples
+from rbctrl.synthesis.cutting_plane import synthesize_with_cuts
+from rbctrl.synthesis.lmi import (
+    DEFAULT_REGION,
+    DEFAULT_WEIGHTS,
+    SynthesisResult,
+    Weights,
+    synthesize,
+)
+from rbctrl.synthesis.regions import PoleRegion
+from rbctrl.synthesis.verification import SampleCheck, check_samples
 
 __all__ = ["CONVENTION", "REQUIRED_KEYS", "Design", "LoadedDesign", "load_design", "run_design"]
 
@@ -189,7 +195,7 @@ def run_design(
 
     With ``paper=True`` Eq. (35) is solved literally (C = I, D = 0, no region) on the
     paper's two-vertex polytope unless another ``polytope`` is named. ``k_bound`` bounds the
-    spectral norm ‖K‖₂ (conservatively, see :func:`rbctrl.synthesis.synthesize`).
+    spectral norm ‖K‖₂ (conservatively, see :func:`rbctrl.synthesis.lmi.synthesize`).
     """
     if unc is None:
         unc = run_uncertainty(

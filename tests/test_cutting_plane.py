@@ -1,16 +1,16 @@
-"""Tests of rbctrl.cutting_plane: samples violating the certificate become vertices."""
+"""Tests of rbctrl.synthesis.cutting_plane: samples violating the certificate become vertices."""
 
 import itertools
 
 import numpy as np
 import pytest
+from bench_lmi import rr_mass
 
-from rbctrl.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope.build import error_model
-from rbctrl.synthesis import Weights, synthesize
-from rbctrl.synthesis_benchmarks import rr_mass
-from rbctrl.verification import check_samples
+from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
+from rbctrl.synthesis.lmi import Weights, synthesize
+from rbctrl.synthesis.verification import check_samples
 
 M0 = 0.25  # nominal link masses [kg] of this file's RR arm
 

@@ -10,7 +10,7 @@ import pytest
 from rbctrl.design import load_design, run_design
 from rbctrl.errors import DesignFileError
 from rbctrl.pipeline import run_uncertainty
-from rbctrl.synthesis import GainBlowupWarning
+from rbctrl.synthesis.lmi import GainBlowupWarning
 
 
 @pytest.fixture(scope="module")

@@ -1,11 +1,11 @@
-"""Tests of rbctrl.regions: LMI pole regions of Chilali & Gahinet (1996)."""
+"""Tests of rbctrl.synthesis.regions: LMI pole regions of Chilali & Gahinet (1996)."""
 
 import numpy as np
 import pytest
 import scipy.linalg as sla
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.regions import PoleRegion, in_region, region_blocks
+from rbctrl.synthesis.regions import PoleRegion, in_region, region_blocks
 
 
 def _lyap_certificate_exists(Acl, region):

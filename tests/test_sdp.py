@@ -1,12 +1,13 @@
-"""Tests of rbctrl._sdp and rbctrl._ipm: LMI programs in term form and the interior point."""
+"""Tests of rbctrl.synthesis._sdp and ._ipm: LMI programs in term form and the interior point."""
 
 import numpy as np
 import pytest
+from bench_lmi import synthetic_vertices
 
-from rbctrl import _sdp
-from rbctrl._program import build_program
-from rbctrl.regions import PoleRegion, region_blocks
-from rbctrl.synthesis import Weights, synthetic_vertices
+from rbctrl.synthesis import _sdp
+from rbctrl.synthesis._program import build_program
+from rbctrl.synthesis.regions import PoleRegion, region_blocks
+from rbctrl.synthesis.weights import Weights
 
 
 def test_term_blocks_equal_the_closures():

@@ -1,24 +1,23 @@
-"""Tests of rbctrl.synthesis: Eq. (35) with pole regions, verified independently."""
+"""Tests of rbctrl.synthesis.lmi: Eq. (35) with pole regions, verified independently."""
 
 import json
 
 import control
 import numpy as np
 import pytest
+from bench_lmi import RR_MASSES, rr_box_vertices, rr_mass, synthetic_vertices
 
-from rbctrl import _sdp
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope.build import error_model
-from rbctrl.regions import PoleRegion, in_region, region_violation
-from rbctrl.synthesis import (
+from rbctrl.synthesis import _sdp
+from rbctrl.synthesis.lmi import (
     REGION_RTOL,
     GainBlowupWarning,
     Weights,
     synthesize,
-    synthetic_vertices,
 )
-from rbctrl.synthesis_benchmarks import RR_MASSES, rr_box_vertices, rr_mass
-from rbctrl.verification import check_samples
+from rbctrl.synthesis.regions import PoleRegion, in_region, region_violation
+from rbctrl.synthesis.verification import check_samples
 
 M1, M2 = RR_MASSES
 PAPER_VERTICES = [

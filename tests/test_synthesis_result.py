@@ -1,18 +1,18 @@
-"""Tests of rbctrl.synthesis_result: K = Z̃W̃⁻¹, γ = s_w√μ and the independent checks."""
+"""Tests of rbctrl.synthesis.result: K = Z̃W̃⁻¹, γ = s_w√μ and the independent checks."""
 
 import json
 
 import numpy as np
 import pytest
+from bench_lmi import synthetic_vertices
 
-from rbctrl._program import build_program
 from rbctrl.baselines import pd_gain
 from rbctrl.errors import SolverError
-from rbctrl.regions import PoleRegion
-from rbctrl.synthesis_benchmarks import synthetic_vertices
-from rbctrl.synthesis_result import GainBlowupWarning, certify_solution
-from rbctrl.verification import closed_loop, hinf_norm
-from rbctrl.weights import Weights
+from rbctrl.synthesis._program import build_program
+from rbctrl.synthesis.regions import PoleRegion
+from rbctrl.synthesis.result import GainBlowupWarning, certify_solution
+from rbctrl.synthesis.verification import closed_loop, hinf_norm
+from rbctrl.synthesis.weights import Weights
 
 VS = synthetic_vertices(2, 3, seed=1)
 C, D = Weights().matrices(2)

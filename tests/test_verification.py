@@ -1,11 +1,11 @@
-"""Tests of rbctrl.verification: independent H∞ norms and fresh-plant checks."""
+"""Tests of rbctrl.synthesis.verification: independent H∞ norms and fresh-plant checks."""
 
 import control
 import numpy as np
 import pytest
 
-from rbctrl.synthesis import Weights
-from rbctrl.verification import check_samples, hinf_norm
+from rbctrl.synthesis.lmi import Weights
+from rbctrl.synthesis.verification import check_samples, hinf_norm
 
 
 def test_first_order_closed_form():

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.weights: the performance output z = [diag(q) x; ρu]."""
+"""Tests of rbctrl.synthesis.weights: the performance output z = [diag(q) x; ρu]."""
 
 import json
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.weights import DEFAULT_WEIGHTS, Weights
+from rbctrl.synthesis.weights import DEFAULT_WEIGHTS, Weights
 
 
 @pytest.mark.parametrize(("rho", "q"), [(0.01, 1.0), (0.3, (1, 2, 3, 4, 5, 6)), (0.0, 2.0)])

@@ -2,7 +2,7 @@
 """A primal-dual interior point method for structured LMI programs (private).
 
 Standard form of SDPT3 (Toh, Todd & Tütüncü 1999): the program ``min cᵀx, F_b(x) ⪯ 0`` of
-:class:`rbctrl._sdp.LmiProgram` is the dual ``max bᵀy, S_b = C_b − Σ_k y_k A_bk ⪰ 0`` with
+:class:`rbctrl.synthesis._sdp.LmiProgram` is the dual ``max bᵀy, S_b = C_b − Σ_k y_k A_bk ⪰ 0`` with
 y = x, b = −c, A_bk = F_bk, C_b = −F_b0, of the primal ``min Σ⟨C_b, X_b⟩, Σ_b⟨A_bk, X_b⟩ =
 b_k, X_b ⪰ 0``. Infeasible path following with the Nesterov–Todd direction and Mehrotra's
 predictor–corrector (Todd, Toh & Tütüncü 1998): with the NT scaling W = GGᵀ (WSW = X,

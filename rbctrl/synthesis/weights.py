@@ -1,7 +1,7 @@
 """Performance-output weights of the H∞ synthesis: :math:`z = [\\mathrm{diag}(q)\\,x;\\ ρu]`.
 
 The paper's Eq. (35) uses C = I, D = 0 (``Weights(rho=0.0)``); the default adds the control
-penalty ρ = 0.01 that gives Eq. (35) a finite optimum (see :mod:`rbctrl.synthesis`).
+penalty ρ = 0.01 that gives Eq. (35) a finite optimum (see :mod:`rbctrl.synthesis.lmi`).
 Sign convention: x = [e; ė], u = −Kx.
 """
 

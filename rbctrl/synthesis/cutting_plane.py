@@ -1,7 +1,7 @@
 """Cutting planes: grow the polytope by the sampled models that violate the certificate.
 
 A reduced polytope (the PCA box of :mod:`rbctrl.polytope.build`) need not contain every sampled
-model (η_s, φ_s). The certificate of :func:`rbctrl.synthesis.synthesize` is Eq. (35) with a
+model (η_s, φ_s). The certificate of :func:`rbctrl.synthesis.lmi.synthesize` is Eq. (35) with a
 common W; divided by μ it reads, per model, with :math:`A_{cl} = A - B_sK`,
 :math:`C_{cl} = C - DK` and, after a Schur complement on the −I block,
 
@@ -14,15 +14,9 @@ idea, as in scenario approaches to robust control (Calafiore & Campi 2006): solv
 vertices, evaluate H_s at every sample (one batched ``eigvalsh`` of 2n×2n matrices), add
 the most violated samples as vertices and re-solve, until every sample satisfies the LMI
 or a round limit is reached. "Within γ" then holds for the build samples by construction;
-independent fresh samples are certified by :func:`rbctrl.verification.check_samples`.
+independent fresh samples are certified by :func:`rbctrl.synthesis.verification.check_samples`.
 
-Measured (``run_uncertainty(robot, n_parameters=200, n_states=100)``, 20,000 build samples,
-default 16-vertex PCA box, default design, 1,000 of the fresh samples checked; quiet
-2-core machine): UR5 — the box alone satisfies the LMI at 67 % of the build samples and
-is within γ on 86 % of the fresh plants; with the cuts (4 per round) 5 rounds, 30
-vertices, γ 0.900 → 0.915, 8.4 s in all, every build sample satisfied and 100 % of the
-fresh plants stable and within γ (8 per round: 4 rounds, 41 vertices, 7.9 s). Panda —
-the box already satisfies every build sample: 0 rounds, 1.1 s, 100 % / 100 %.
+Its effect on UR5 and Panda designs is recorded in ``benchmarks/MEASUREMENTS.md``.
 """
 
 from __future__ import annotations
@@ -35,9 +29,9 @@ import numpy as np
 
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope.build import Vertex, error_model
-from rbctrl.synthesis import synthesize
-from rbctrl.synthesis_result import SynthesisResult
-from rbctrl.weights import DEFAULT_WEIGHTS
+from rbctrl.synthesis.lmi import synthesize
+from rbctrl.synthesis.result import SynthesisResult
+from rbctrl.synthesis.weights import DEFAULT_WEIGHTS
 
 __all__ = ["CutSynthesisResult", "lmi_violations", "synthesize_with_cuts"]
 
@@ -48,7 +42,7 @@ _CHUNK = 4096
 
 @dataclass(frozen=True)
 class CutSynthesisResult(SynthesisResult):
-    """A :class:`~rbctrl.synthesis_result.SynthesisResult` on the vertices plus the cuts.
+    """A :class:`~rbctrl.synthesis.result.SynthesisResult` on the vertices plus the cuts.
 
     Attributes:
         rounds: Re-solves after the first solve (0: the vertices sufficed).
@@ -136,7 +130,7 @@ def synthesize_with_cuts(
         max_rounds: Re-solves at most (0: check only).
         cuts_per_round: Samples added per round, the most violated first.
         tol: A sample satisfies the LMI when its relative violation is ≤ tol.
-        **synthesize_kwargs: Passed to :func:`rbctrl.synthesis.synthesize` (region,
+        **synthesize_kwargs: Passed to :func:`rbctrl.synthesis.lmi.synthesize` (region,
             weights, mode, solver, k_bound, region_vertices, ...).
 
     Returns:
@@ -145,7 +139,7 @@ def synthesize_with_cuts(
 
     Raises:
         InvalidInputError: Bad sample shapes or round/cut counts.
-        InfeasibleError, SolverError: As :func:`rbctrl.synthesis.synthesize`.
+        InfeasibleError, SolverError: As :func:`rbctrl.synthesis.lmi.synthesize`.
     """
     if int(max_rounds) < 0 or int(cuts_per_round) < 1:
         raise InvalidInputError(

@@ -12,7 +12,7 @@ and the change of variables :math:`\\tilde W = μW`, :math:`\\tilde Z = μZ`,
 which is Eq. (35) exactly, one block row smaller. We minimise μ = γ²; K = Z̃W̃⁻¹
 (Eq. (36), sign convention u = −Kx, so A_cl = A − BK). The LMI is affine in B and convex
 in B1, so the vertex conditions certify the whole polytope. Pole regions (Chilali &
-Gahinet 1996) share the same W̃ (:mod:`rbctrl.regions`). The disturbance is scaled by
+Gahinet 1996) share the same W̃ (:mod:`rbctrl.synthesis.regions`). The disturbance is scaled by
 s_w = max|B1| before solving (γ scales with it) to keep the data O(1).
 
 Why not the paper's literal weights: with C = I, D = 0 and no region, γ → 0 only as
@@ -22,34 +22,13 @@ Why not the paper's literal weights: with C = I, D = 0 and no region, γ → 0 o
 the region Re s < −1, |s| < 100 [rad/s] (settling within ~4 s; poles well below typical
 0.5–1 kHz torque-loop rates), which together give finite gains of the paper's order.
 
-Solver and speed (measured on this project's shared 2-core machine, load average 1.5–5;
-n = 7 joints and 16 vertices is :func:`benchmark_lmi` (7, 16): 204 variables, blocks of
-size 35 (H∞), 14 and 28 (region) per vertex):
+The default solver is the structured interior-point method of :mod:`rbctrl.synthesis._ipm`
+(Clarabel and SCS as fall-backs); its speed against Clarabel is measured by
+``benchmarks/run.py``.
 
-* Clarabel on this program: 19.5–24.6 s (n = 7), 6.1–9.1 s (n = 6), 0.25–0.5 s (the
-  64-vertex RR box). Its KKT system carries a dense svec(d)×svec(d) block per PSD cone.
-* The default "IPM" (:mod:`rbctrl._ipm`, NT direction, Mehrotra predictor–corrector,
-  normal equations from the blocks' Kronecker structure): 19–25 iterations to 1e-8;
-  n = 7: 1.1 s on a quiet machine, 1.8–2.0 s under load; n = 6: 0.9 s; RR box: 0.14–0.2 s.
-  γ agrees with Clarabel's to ≤ 1e-6 relative (lower or equal, every block re-checked).
-  Generic low-rank or dense Schur complements of the same IPM took 4–8 s for n = 7
-  (M assembled from d×R factors, R ≈ 600 per block), so the structure is what matters.
-  SciPy's Cholesky of the 204×204 normal matrix stalled for up to 0.5 s per call on the
-  busy machine (threaded LAPACK); NumPy's does not, and the IPM uses it.
-* ``region_vertices="nominal"`` (region at the mean B, every vertex's poles checked
-  afterwards): n = 7 in 0.6 s with the IPM; for UR5's PCA box the vertex poles leave the
-  region by more than :data:`REGION_RTOL`, so it re-solves with "all", hence not the
-  default.
-* Clarabel settings (n = 6, 16 vertices, 8.5 s, 26 iterations): tol_gap_abs/rel and
-  tol_feas 1e-7 → 8.8 s, 24 iterations (no gain); presolve and chordal decomposition off
-  → 12.0 s; region at the nominal B only → 34 s (slower, not faster). Kept at defaults.
-* The zero-row reduction of C, D does not apply: z = [q x; ρu] has no zero rows for
-  q > 0, ρ > 0.
-
-Layout: :class:`~rbctrl.weights.Weights` in :mod:`rbctrl.weights`; the result and its
-independent checks in :mod:`rbctrl.synthesis_result`; the program in :mod:`rbctrl._program`;
-:func:`synthetic_vertices`, :func:`benchmark_lmi` and :func:`benchmark_rows` in
-:mod:`rbctrl.synthesis_benchmarks`. All are importable from here as before.
+Layout: :class:`~rbctrl.synthesis.weights.Weights` in :mod:`rbctrl.synthesis.weights`; the
+result and its independent checks in :mod:`rbctrl.synthesis.result`; the program in
+:mod:`rbctrl.synthesis._program`.
 """
 
 from __future__ import annotations
@@ -57,25 +36,21 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-from rbctrl import _sdp
-from rbctrl._program import build_program
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope.build import Vertex
-from rbctrl.regions import PoleRegion
-from rbctrl.synthesis_result import (
+from rbctrl.synthesis import _sdp
+from rbctrl.synthesis._program import build_program
+from rbctrl.synthesis.regions import PoleRegion
+from rbctrl.synthesis.result import (
     BLOWUP_GAIN,
     GainBlowupWarning,
     SynthesisResult,
     certify_solution,
 )
-from rbctrl.weights import DEFAULT_WEIGHTS, Weights
-
-if TYPE_CHECKING:  # re-exported lazily by __getattr__ below
-    from rbctrl.synthesis_benchmarks import benchmark_lmi, benchmark_rows, synthetic_vertices
+from rbctrl.synthesis.weights import DEFAULT_WEIGHTS, Weights
 
 __all__ = [
     "BLOWUP_GAIN",
@@ -88,17 +63,14 @@ __all__ = [
     "GainBlowupWarning",
     "SynthesisResult",
     "Weights",
-    "benchmark_lmi",
-    "benchmark_rows",
     "synthesize",
-    "synthetic_vertices",
 ]
 
 #: Margin by which the region LMIs are tightened (keeps the poles strictly inside).
 REGION_MARGIN = 1e-6
 #: With ``region_vertices="nominal"``, vertex poles may leave the region by this much
-#: (relative, :func:`rbctrl.regions.region_violation`) before the region is imposed at
-#: every vertex instead.
+#: (relative, :func:`rbctrl.synthesis.regions.region_violation`) before the region is
+#: imposed at every vertex instead.
 REGION_RTOL = 1e-3
 #: Largest LMI margin at which an "inaccurate" solver answer is still accepted.
 LMI_TOL = 1e-7
@@ -107,18 +79,6 @@ FALLBACK = {"IPM": "CLARABEL", "CLARABEL": "SCS", "SCS": None}
 
 #: Re s < −1, |s| < 100 [rad/s] (see the module docstring).
 DEFAULT_REGION = PoleRegion()
-
-# Benchmarks and their problem generators live in rbctrl.synthesis_benchmarks, which
-# imports this module; they are re-exported lazily (PEP 562) to keep the import one-way.
-_BENCHMARK_NAMES = ("benchmark_lmi", "benchmark_rows", "synthetic_vertices")
-
-
-def __getattr__(name: str):
-    if name in _BENCHMARK_NAMES:
-        from rbctrl import synthesis_benchmarks
-
-        return getattr(synthesis_benchmarks, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 @dataclass(frozen=True)
@@ -169,7 +129,7 @@ def synthesize(
     """Minimise γ over the polytope, Eq. (35) with regions; return the verified design.
 
     Whatever the solver, the answer is re-checked
-    (:func:`~rbctrl.synthesis_result.certify_solution`): every LMI block's largest eigenvalue
+    (:func:`~rbctrl.synthesis.result.certify_solution`): every LMI block's largest eigenvalue
     (``lmi_margin``), the independent H∞ norm of every vertex (≤ γ(1 + 1e-4)) and every
     vertex's closed-loop poles against the region; a solution failing a check, or whose
     K = Z̃W̃⁻¹ cannot be formed (singular W̃), counts as a failed attempt and the next solver
@@ -178,11 +138,12 @@ def synthesize(
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
         region: LMI pole region (``None``: stability only).
-        weights: Performance output weights (see :class:`~rbctrl.weights.Weights`).
+        weights: Performance output weights (see :class:`~rbctrl.synthesis.weights.Weights`).
         mode: "robust" (the defaults above) or "paper": Eq. (35) literally (C = I, D = 0,
             D1 = 0, no region); warns with :class:`GainBlowupWarning` if max|K| > 1e4.
         solver: "auto" (default: "IPM" in robust mode, "CLARABEL" in paper mode, whose
-            program has no finite optimum), "IPM" (:mod:`rbctrl._ipm`), "CLARABEL" or "SCS".
+            program has no finite optimum), "IPM" (:mod:`rbctrl.synthesis._ipm`), "CLARABEL"
+            or "SCS".
         solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``).
         k_bound: Optional bound κ on the spectral norm ‖K‖₂ (conservative: via W̃ ⪰ tI and
             ‖Z̃‖₂ ≤ κt).
@@ -235,7 +196,7 @@ def _solve(
     attempts: list[str],
 ) -> SynthesisResult:
     """Build the program once; try ``solver``, then its :data:`FALLBACK` chain, until an
-    answer passes :func:`~rbctrl.synthesis_result.certify_solution` (``attempts`` grows)."""
+    answer passes :func:`~rbctrl.synthesis.result.certify_solution` (``attempts`` grows)."""
     t0 = time.perf_counter()
     prog, c = build_program(
         p.vertices, p.region, p.C, p.D, p.k_bound, p.s_w, region_vertices, REGION_MARGIN

@@ -111,7 +111,8 @@ def check_samples(K, gamma: float, eta_samples, phi_samples, weights) -> SampleC
         gamma: Claimed bound on the H∞ norm from w to z.
         eta_samples: η = M⁻¹M̂, shape (N, n, n).
         phi_samples: φ = M⁻¹, shape (N, n, n) [1/(kg·m²)].
-        weights: Object with ``matrices(n) -> (C, D)`` (e.g. :class:`rbctrl.weights.Weights`).
+        weights: Object with ``matrices(n) -> (C, D)`` (e.g.
+            :class:`rbctrl.synthesis.weights.Weights`).
     """
     eta = np.asarray(eta_samples, dtype=float)
     phi = np.asarray(phi_samples, dtype=float)

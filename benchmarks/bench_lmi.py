@@ -2,9 +2,9 @@
 
 Problems: :func:`synthetic_vertices` (arm-like, any n) and :func:`rr_box_vertices` (the
 paper's RR arm, closed form). In :func:`benchmark_rows` both sides solve the same program
-(:func:`rbctrl._program.build_program`, region at every vertex) and pass the same
+(:func:`rbctrl.synthesis._program.build_program`, region at every vertex) and pass the same
 independent checks; the baseline is Clarabel on it, which is how
-:func:`rbctrl.synthesis.synthesize` solved it before the structured IPM.
+:func:`rbctrl.synthesis.lmi.synthesize` solved it before the structured IPM.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import itertools
 import numpy as np
 
 from rbctrl.polytope.build import Vertex, error_model
-from rbctrl.synthesis import synthesize
+from rbctrl.synthesis.lmi import synthesize
 
 __all__ = ["benchmark_lmi", "benchmark_rows", "rr_box_vertices", "rr_mass", "synthetic_vertices"]
 
@@ -72,7 +72,7 @@ def rr_box_vertices() -> list[Vertex]:
 def benchmark_lmi(n: int, n_vertices: int, seed: int = 0, **kwargs) -> dict:
     """Time one default design on :func:`synthetic_vertices` (compile and solve separate).
 
-    ``kwargs`` go to :func:`rbctrl.synthesis.synthesize`; times are in [s].
+    ``kwargs`` go to :func:`rbctrl.synthesis.lmi.synthesize`; times are in [s].
     """
     res = synthesize(synthetic_vertices(n, n_vertices, seed), **kwargs)
     return {

@@ -1,9 +1,9 @@
-"""The certified design of :func:`rbctrl.synthesis.synthesize` and the checks that accept it.
+"""The certified design of :func:`rbctrl.synthesis.lmi.synthesize` and the checks that accept it.
 
 A solver's x is turned into a design by Eq. (36), :math:`K = \\tilde Z \\tilde W^{-1}`
 (u = −Kx, so A_cl = A − BK), and :math:`γ = s_w\\sqrt{μ}` (the disturbance was scaled by
 s_w before solving). The design is then checked independently of the LMIs: the H∞ norm of
-every vertex by the Hamiltonian test (:func:`rbctrl.verification.hinf_norm`) must be
+every vertex by the Hamiltonian test (:func:`rbctrl.synthesis.verification.hinf_norm`) must be
 ≤ γ(1 + 1e-4), and every vertex's closed-loop poles must lie in the pole region (Chilali &
 Gahinet 1996). Any failure, numerical ones included, is a :class:`~rbctrl.errors.SolverError`,
 so the caller can try the next solver.
@@ -18,9 +18,9 @@ import numpy as np
 
 from rbctrl.errors import SolverError
 from rbctrl.polytope.build import Vertex
-from rbctrl.regions import PoleRegion, region_violation
-from rbctrl.verification import closed_loop, hinf_norm
-from rbctrl.weights import Weights
+from rbctrl.synthesis.regions import PoleRegion, region_violation
+from rbctrl.synthesis.verification import closed_loop, hinf_norm
+from rbctrl.synthesis.weights import Weights
 
 __all__ = ["BLOWUP_GAIN", "HINF_RTOL", "GainBlowupWarning", "SynthesisResult", "certify_solution"]
 
@@ -52,7 +52,7 @@ class SynthesisResult:
         iterations, attempts: Solver iterations; every "solver:status" tried, in order.
         region_vertices: Where the region LMIs were imposed ("all" or "nominal").
         region_violation: Largest relative distance of a vertex pole outside the region
-            (0 when all are inside; see :func:`rbctrl.synthesis.synthesize`).
+            (0 when all are inside; see :func:`rbctrl.synthesis.lmi.synthesize`).
     """
 
     K: np.ndarray
@@ -104,11 +104,11 @@ def certify_solution(
     """K, γ, W and the independent checks of one solver answer x.
 
     Args:
-        prog: The :class:`rbctrl._sdp.LmiProgram` that x solves (variables W̃, Z̃, μ).
+        prog: The :class:`rbctrl.synthesis._sdp.LmiProgram` that x solves (variables W̃, Z̃, μ).
         x: The solver's variable vector.
         vertices: The polytope's vertices (A, B_i, B1_i).
         region: Pole region, or ``None``.
-        C, D: Performance output z = Cx + Du (:meth:`rbctrl.weights.Weights.matrices`).
+        C, D: Performance output z = Cx + Du (:meth:`rbctrl.synthesis.weights.Weights.matrices`).
         s_w: Disturbance scaling used when building ``prog`` (γ = s_w √μ).
         mode: "robust" checks the H∞ norms and the region; "paper" only warns with
             :class:`GainBlowupWarning` when max|K| > :data:`BLOWUP_GAIN`.

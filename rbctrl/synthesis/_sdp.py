@@ -3,7 +3,7 @@
 A program is ``min c^T x`` subject to ``F_b(x) = F_b0 + Σ_k x_k F_bk ⪯ 0`` for a list of
 symmetric blocks b. Three back-ends share that description:
 
-* ``"IPM"`` — :func:`rbctrl._ipm.ipm`, primal-dual path following with the Nesterov–Todd
+* ``"IPM"`` — :func:`rbctrl.synthesis._ipm.ipm`, primal-dual path following with the Nesterov–Todd
   direction and Mehrotra's predictor–corrector (Todd, Toh & Tütüncü 1998) on the normal
   equations, whose matrix is assembled from the Kronecker structure of blocks given as
   terms (:meth:`LmiProgram.add_terms`). With ~200 variables and many PSD blocks of size
@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from rbctrl._ipm import ipm
+from rbctrl.synthesis._ipm import ipm
 
 __all__ = ["LmiProgram", "SdpSolution", "block_margins", "solve"]
 

@@ -1,8 +1,8 @@
 """The LMI program of Eq. (35) with pole regions, in the term form of the IPM (private).
 
 Every block is written as :math:`F_0 + \\sum_t \\mathrm{sym}(L_t (X_t ⊗ I_q) R_t^T)` over the
-variables W̃, Z̃, μ (and t), see :meth:`rbctrl._sdp.LmiProgram.add_terms`, so that the
-interior point method of :mod:`rbctrl._ipm` can use the Kronecker structure, while
+variables W̃, Z̃, μ (and t), see :meth:`rbctrl.synthesis._sdp.LmiProgram.add_terms`, so that the
+interior point method of :mod:`rbctrl.synthesis._ipm` can use the Kronecker structure, while
 Clarabel and SCS get the same blocks as dense coefficient matrices.
 """
 
@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rbctrl import _sdp
-from rbctrl.regions import region_terms
+from rbctrl.synthesis import _sdp
+from rbctrl.synthesis.regions import region_terms
 
 __all__ = ["build_program", "hinf_terms", "region_Bs"]
 
@@ -44,7 +44,7 @@ def region_Bs(vertices, region_vertices: str) -> list[np.ndarray]:
 
 
 def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_margin):
-    """The LMI program of :func:`rbctrl.synthesis.synthesize` and its cost vector (min μ).
+    """The LMI program of :func:`rbctrl.synthesis.lmi.synthesize` and its cost vector (min μ).
 
     Variables W̃ (2n×2n, symmetric), Z̃ (n×2n), μ, and t when ``k_bound`` is given; blocks
     "W>0", "hinf[i]" per vertex, "region{j}[i]" per region block and B of

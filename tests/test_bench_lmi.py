@@ -1,9 +1,8 @@
-"""Tests of rbctrl.synthesis_benchmarks: the benchmark problems and the timing helper."""
+"""Tests of benchmarks/bench_lmi.py: the known-answer LMI problems and the timing helper."""
 
 import numpy as np
 import pytest
-
-from rbctrl.synthesis_benchmarks import (
+from bench_lmi import (
     RR_LENGTHS,
     RR_MASSES,
     benchmark_lmi,
