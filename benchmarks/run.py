@@ -53,7 +53,7 @@ def campaign_scaling(quick: bool) -> dict:
     """Monte Carlo plants per second on 2 worker processes against 1, same plants."""
     from concurrent.futures import ProcessPoolExecutor
 
-    from rbctrl.baselines import PAPER_K, pd_gain
+    from rbctrl.control.baselines import PAPER_K, pd_gain
     from rbctrl.experiments import run_monte_carlo
 
     robot = Robot.from_name("rr_planar")

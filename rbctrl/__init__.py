@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from rbctrl._version import __version__
 from rbctrl.animation import ExportInfo, Track, export_animation, render_html
-from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
-from rbctrl.controller import ComputedTorque, closed_loop_poles
+from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.control.controller import ComputedTorque, closed_loop_poles
 from rbctrl.design import Design, LoadedDesign, load_design, run_design
 from rbctrl.errors import (
     DesignFileError,

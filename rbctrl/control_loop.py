@@ -9,7 +9,7 @@ tick, which the :class:`~rbctrl.plant.Plant` integrates in ``sub`` RK4 steps.
 loop unrolled in Python floats for n = 2 (same operations in the same order).
 
 Both loops take ``(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed)``: the plant,
-the :class:`~rbctrl.controller.ComputedTorque`, the initial state, the reference rows
+the :class:`~rbctrl.control.controller.ComputedTorque`, the initial state, the reference rows
 (N + 1, ·), the disturbance rows (N + 1, nv) [N·m], the noise rows (N + 1, 2 nv) or
 None, the control period [s], the RK4 steps per tick and the divergence bound [rad/s];
 both return the (N + 1)-row arrays (θ, θ̇, τ).

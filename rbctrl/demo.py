@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
+from rbctrl.control.paper import TABLE1, TABLE2, TABLE3, TABLE4
 from rbctrl.core.io import write_json
 from rbctrl.design import run_design
-from rbctrl.paper import TABLE1, TABLE2, TABLE3, TABLE4
 from rbctrl.pipeline import run_uncertainty
 from rbctrl.report import Section, matrix_html, table_html, write_report
 from rbctrl.runner import run_animate, run_simulate

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from rbctrl._version import __version__
-from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.core.io import read_json, write_json
 from rbctrl.errors import DesignFileError
 from rbctrl.model.robot import Robot

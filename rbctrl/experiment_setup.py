@@ -11,7 +11,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from rbctrl.controller import ComputedTorque, check_gains
+from rbctrl.control.controller import ComputedTorque, check_gains
 from rbctrl.errors import InvalidInputError
 from rbctrl.trajectories import Circle, planar_rr
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
-from rbctrl.controller import ComputedTorque
+from rbctrl.control.controller import ComputedTorque
 from rbctrl.experiment_setup import build_controllers, jsonable, start_or, step_goal
 from rbctrl.metrics import compute_metrics
 from rbctrl.simulation import simulate

@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from rbctrl.control.controller import V_EPS, ComputedTorque
 from rbctrl.control_loop import run_generic, run_two_joint
-from rbctrl.controller import V_EPS, ComputedTorque
 from rbctrl.core.checks import as_vector, finite_scalar
 from rbctrl.errors import InvalidInputError, SimulationError
 from rbctrl.plant import Plant
@@ -218,8 +218,8 @@ def benchmark_simulation(duration: float = 10.0, dt: float = 1e-3, repeats: int 
         ``repeats``), ``pinocchio_floor_ratio`` (wall time over the time of the same
         Pinocchio calls alone: 4 ABA + 1 RNEA per tick), and the raw timings [s].
     """
+    from rbctrl.control.paper import PAPER_K
     from rbctrl.model.robot import Robot
-    from rbctrl.paper import PAPER_K
     from rbctrl.trajectories import Circle, circle_trajectory, planar_rr
 
     robot = Robot.from_name("rr_planar")

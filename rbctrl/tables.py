@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.paper import TABLE2, TABLE3, TABLE4
+from rbctrl.control.paper import TABLE2, TABLE3, TABLE4
 
 __all__ = ["bounds_table"]
 

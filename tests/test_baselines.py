@@ -1,9 +1,9 @@
-"""Tests of rbctrl.baselines: the paper's PD and H∞ gains."""
+"""Tests of rbctrl.control.baselines: the paper's PD and H∞ gains."""
 
 import numpy as np
 import pytest
 
-from rbctrl.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope.build import error_model
 from rbctrl.synthesis.lmi import Weights

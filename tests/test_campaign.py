@@ -6,9 +6,9 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from rbctrl.baselines import PAPER_K
-from rbctrl.baselines import pd_gain as pd_gains
 from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.experiments import run_monte_carlo
 
 

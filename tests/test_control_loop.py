@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from rbctrl.baselines import PAPER_K
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.controller import ComputedTorque
 from rbctrl.control_loop import check_divergence
-from rbctrl.controller import ComputedTorque
 from rbctrl.errors import DivergenceError
 from rbctrl.simulation import SensorNoise, StepDisturbance, simulate
 from rbctrl.trajectories import Circle, JointStep, circle_trajectory, planar_rr

@@ -1,11 +1,11 @@
-"""Tests of rbctrl.controller: the computed-torque law of Eq. (10) and its gains."""
+"""Tests of rbctrl.control.controller: the computed-torque law of Eq. (10) and its gains."""
 
 import numpy as np
 import pytest
 
-from rbctrl.baselines import PAPER_K
-from rbctrl.baselines import pd_gain as pd_gains
-from rbctrl.controller import ComputedTorque, check_gains, closed_loop_poles
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.baselines import pd_gain as pd_gains
+from rbctrl.control.controller import ComputedTorque, check_gains, closed_loop_poles
 from rbctrl.errors import InvalidInputError
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rbctrl.baselines import pd_gain
+from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import InvalidInputError
 from rbctrl.experiment_setup import (
     build_controllers,

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from rbctrl.baselines import PAPER_K
-from rbctrl.baselines import pd_gain as pd_gains
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.experiments import (
     claims,
     run_circle,

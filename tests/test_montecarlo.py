@@ -4,7 +4,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from rbctrl.baselines import PAPER_K, pd_gain
+from rbctrl.control.baselines import PAPER_K, pd_gain
 from rbctrl.experiments import run_step
 from rbctrl.montecarlo import run_monte_carlo
 

@@ -1,8 +1,8 @@
 """Tests of rbctrl.plots: every figure is written as a PNG file."""
 
 from rbctrl import plots
-from rbctrl.baselines import PAPER_K
-from rbctrl.baselines import pd_gain as pd_gains
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.experiments import run_circle, run_disturbance, run_monte_carlo, run_step
 
 PNG = b"\x89PNG\r\n\x1a\n"

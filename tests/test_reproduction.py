@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.paper import TABLE2, TABLE3
+from rbctrl.control.paper import TABLE2, TABLE3
 from rbctrl.pipeline import load_robot_and_spec
 from rbctrl.uncertainty.reproduction import paper_reading_tables
 

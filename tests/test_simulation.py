@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from rbctrl.baselines import PAPER_K
-from rbctrl.baselines import pd_gain as pd_gains
-from rbctrl.controller import ComputedTorque, closed_loop_matrix
+from rbctrl.control.baselines import PAPER_K
+from rbctrl.control.baselines import pd_gain as pd_gains
+from rbctrl.control.controller import ComputedTorque, closed_loop_matrix
 from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
 from rbctrl.simulation import (
     SensorNoise,

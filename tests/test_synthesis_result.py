@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from bench_lmi import synthetic_vertices
 
-from rbctrl.baselines import pd_gain
+from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import SolverError
 from rbctrl.synthesis._program import build_program
 from rbctrl.synthesis.regions import PoleRegion

@@ -39,7 +39,7 @@ TABLE4 = {
     "max": np.array([[64.0, 0.0], [0.0, 320.0]]),
 }
 
-#: Eq. (39): the paper's H∞ gain (read with u = −K x, see rbctrl.baselines).
+#: Eq. (39): the paper's H∞ gain (read with u = −K x, see rbctrl.control.baselines).
 PAPER_K = np.array(
     [
         [115.9557, -60.8995, 46.6925, -25.0189],

@@ -9,8 +9,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from rbctrl.control.paper import PAPER_K
 from rbctrl.errors import InvalidInputError
-from rbctrl.paper import PAPER_K
 from rbctrl.polytope.build import Vertex
 from rbctrl.synthesis.verification import closed_loop, hinf_norm
 
