@@ -87,7 +87,7 @@ def optional_rows(quick: bool) -> list[dict]:
     if lmi_rows is not None:
         rows += lmi_rows(quick=quick)
     try:
-        from rbctrl.simulation import benchmark_simulation
+        from bench_simulation import benchmark_simulation
     except ImportError:
         benchmark_simulation = None
     if benchmark_simulation is not None:

@@ -37,7 +37,7 @@ from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
 from rbctrl.polytope.coverage import coverage
 from rbctrl.runner import run_animate, run_simulate
-from rbctrl.simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
+from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
 from rbctrl.synthesis.regions import PoleRegion, region_violation

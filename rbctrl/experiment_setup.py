@@ -13,7 +13,7 @@ import numpy as np
 
 from rbctrl.control.controller import ComputedTorque, check_gains
 from rbctrl.errors import InvalidInputError
-from rbctrl.trajectories import Circle, planar_rr
+from rbctrl.simulation.trajectories import Circle, planar_rr
 
 __all__ = [
     "build_controllers",

@@ -20,7 +20,7 @@ def _clean(x):
 
 @dataclass(frozen=True)
 class Metrics:
-    """Scalar summary of a :class:`~rbctrl.simulation.SimulationResult`.
+    """Scalar summary of a :class:`~rbctrl.simulation.simulator.SimulationResult`.
 
     Attributes:
         rms_error: RMS of the joint error over time and joints [rad].
@@ -93,7 +93,7 @@ def compute_metrics(result, robot=None, *, step=None, t_from: float = 0.0) -> Me
     """Metrics of ``result`` from time ``t_from`` [s] on.
 
     Args:
-        result: A :class:`~rbctrl.simulation.SimulationResult`.
+        result: A :class:`~rbctrl.simulation.simulator.SimulationResult`.
         robot: Robot for the workspace error (else workspace metrics are NaN).
         step: (start, goal) joint vectors of a step input, for settling and overshoot.
     """

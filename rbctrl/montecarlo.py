@@ -18,8 +18,8 @@ from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
 from rbctrl.control.controller import ComputedTorque
 from rbctrl.experiment_setup import build_controllers, jsonable, start_or, step_goal
 from rbctrl.metrics import compute_metrics
-from rbctrl.simulation import simulate
-from rbctrl.trajectories import JointStep
+from rbctrl.simulation.simulator import simulate
+from rbctrl.simulation.trajectories import JointStep
 
 __all__ = ["MonteCarloResult", "run_monte_carlo"]
 

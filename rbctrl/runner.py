@@ -84,7 +84,7 @@ def run_simulate(
         out: Folder for results.json, figures/ and trajectories.npz.
         executor: ``concurrent.futures.Executor`` for the Monte Carlo campaign.
     """
-    from rbctrl.simulation import SensorNoise
+    from rbctrl.simulation.simulator import SensorNoise
 
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = EXPERIMENTS if experiment == "all" else (experiment,)

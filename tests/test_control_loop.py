@@ -1,14 +1,14 @@
-"""Tests of rbctrl.control_loop: the unrolled two-joint loop and the divergence check."""
+"""Tests of rbctrl.simulation.loop: the unrolled two-joint loop and the divergence check."""
 
 import numpy as np
 import pytest
 
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.controller import ComputedTorque
-from rbctrl.control_loop import check_divergence
 from rbctrl.errors import DivergenceError
-from rbctrl.simulation import SensorNoise, StepDisturbance, simulate
-from rbctrl.trajectories import Circle, JointStep, circle_trajectory, planar_rr
+from rbctrl.simulation.loop import check_divergence
+from rbctrl.simulation.simulator import SensorNoise, StepDisturbance, simulate
+from rbctrl.simulation.trajectories import Circle, JointStep, circle_trajectory, planar_rr
 
 
 @pytest.fixture(scope="module")

@@ -1,10 +1,10 @@
-"""Tests of rbctrl.plant: RK4 step of the true plant, static-friction check."""
+"""Tests of rbctrl.simulation.plant: RK4 step of the true plant, static-friction check."""
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-from rbctrl.plant import Plant
+from rbctrl.simulation.plant import Plant
 
 
 def test_frictionless_passive_plant_conserves_energy(rr):

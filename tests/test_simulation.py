@@ -1,4 +1,4 @@
-"""Tests of rbctrl.simulation: ZOH + RK4 closed loop, stick-slip, noise, bad input.
+"""Tests of rbctrl.simulation.simulator: ZOH + RK4 closed loop, stick-slip, noise, bad input.
 
 The plant step is tested in test_plant.py, the two loops against each other in
 test_control_loop.py.
@@ -12,13 +12,12 @@ from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.control.controller import ComputedTorque, closed_loop_matrix
 from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
-from rbctrl.simulation import (
+from rbctrl.simulation.simulator import (
     SensorNoise,
     StepDisturbance,
-    benchmark_simulation,
     simulate,
 )
-from rbctrl.trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
 
 
 @pytest.fixture(scope="module")
@@ -116,12 +115,6 @@ def test_bad_requests_are_refused(rr):
         simulate(rr, ctrl, Bad(), duration=0.1)
     with pytest.raises(InvalidInputError):
         simulate(rr, ctrl, hold, duration=0.1, disturbance=[np.nan, 0.0])
-
-
-def test_benchmark_reports_ratios():
-    """benchmark_simulation reports a positive realtime factor and floor ratio ≥ 1."""
-    out = benchmark_simulation(duration=0.2, repeats=1)
-    assert out["sim_rr_realtime_factor"] > 0 and out["pinocchio_floor_ratio"] >= 1.0
 
 
 def test_step_disturbance_is_on_exactly_in_its_window():

@@ -1,10 +1,10 @@
-"""Tests of rbctrl.trajectories: steps, quintics and the workspace circle with IK."""
+"""Tests of rbctrl.simulation.trajectories: steps, quintics and the workspace circle with IK."""
 
 import numpy as np
 import pytest
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.trajectories import (
+from rbctrl.simulation.trajectories import (
     Circle,
     Hold,
     JointStep,

@@ -19,7 +19,7 @@ of u; with Eq. (39) as printed A − B K has the poles −98.5, −54.7, −2.56
 The identified friction inside ĥ is f̂ = F_v θ̇ + F_c sgn(θ̇), where for |θ̇_i| below the
 stiction band ``v_eps`` sgn uses the sign of the commanded acceleration instead (a joint at
 rest must break away from static friction in the direction it is told to move: the inverse
-of the plant's stick-slip model in :mod:`rbctrl.simulation`).
+of the plant's stick-slip model in :mod:`rbctrl.simulation.simulator`).
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ The dynamics are Eq. (1)–(2) of the paper,
 computed by Pinocchio (CRBA for M, RNEA for C q̇ + g, ABA for the forward dynamics), with
 the joint friction f(q̇) = F_v q̇ + F_c sign(q̇) read from the URDF ``<dynamics damping=…
 friction=…>`` (exact sign model, sign(0) = 0; the simulation applies its own stick-slip
-treatment on top, see :mod:`rbctrl.simulation`).
+treatment on top, see :mod:`rbctrl.simulation.simulator`).
 
 Every array crossing this boundary is checked for shape and finiteness before it reaches
 Pinocchio's C++ code, which aborts on some bad input instead of raising.

@@ -1,9 +1,9 @@
-"""The zero-order-hold control loop of :func:`rbctrl.simulation.simulate`.
+"""The zero-order-hold control loop of :func:`rbctrl.simulation.simulator.simulate`.
 
 Every control tick k (period ``dt`` [s]) the law is evaluated once on the measurement
 (θ + n_θ, θ̇ + n_θ̇): ë_cmd = θ̈ᵈ + K_p e + K_d ė with e = θᵈ ⊖ θ_m, ė = θ̇ᵈ − θ̇_m
 (u = −K x, x = [e; ė]), τ = computed torque (Eq. (10)); τ − τ_d is then held over the
-tick, which the :class:`~rbctrl.plant.Plant` integrates in ``sub`` RK4 steps.
+tick, which the :class:`~rbctrl.simulation.plant.Plant` integrates in ``sub`` RK4 steps.
 
 :func:`run_generic` is the numpy reference for any n; :func:`run_two_joint` is the same
 loop unrolled in Python floats for n = 2 (same operations in the same order).

@@ -3,13 +3,13 @@
 Plant. Eq. (1) of the paper, M(θ)θ̈ + h(θ, θ̇) + τ_d = τ, for a "true" :class:`Robot`
 (nominal, perturbed or sampled); the disturbance τ_d enters with the sign of Eq. (1).
 The plant, its friction models (``friction="stick_slip"``, default, a Karnopp-style
-static-friction check; or ``"sign"``) and its RK4 step are :class:`rbctrl.plant.Plant`.
+static-friction check; or ``"sign"``) and its RK4 step are :class:`rbctrl.simulation.plant.Plant`.
 
 Control. The controller is sampled every ``dt`` [s] (default 1 kHz) from the measurement
 (θ + n_θ, θ̇ + n_θ̇), Gaussian noise drawn from ``seed``; τ and τ_d are held constant
 (zero-order hold) over the tick, which is integrated with ``substeps`` fixed RK4 steps.
 Because τ is constant across the RK4 stages, the law is evaluated once per tick
-(:mod:`rbctrl.control_loop`).
+(:mod:`rbctrl.simulation.loop`).
 
 This module validates the request, samples the reference, disturbance and noise, runs
 the loop and packs the :class:`SimulationResult`.
@@ -18,24 +18,21 @@ the loop and packs the :class:`SimulationResult`.
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import pinocchio as pin
 
 from rbctrl.control.controller import V_EPS, ComputedTorque
-from rbctrl.control_loop import run_generic, run_two_joint
 from rbctrl.core.checks import as_vector, finite_scalar
 from rbctrl.errors import InvalidInputError, SimulationError
-from rbctrl.plant import Plant
+from rbctrl.simulation.loop import run_generic, run_two_joint
+from rbctrl.simulation.plant import Plant
 
 __all__ = [
     "MAX_SAMPLES",
     "SensorNoise",
     "SimulationResult",
     "StepDisturbance",
-    "benchmark_simulation",
     "simulate",
 ]
 
@@ -208,48 +205,3 @@ def simulate(
         arr.setflags(write=False)
     meta = {"friction": friction, "substeps": sub, "noise": noise is not None and NX is not None}
     return SimulationResult(**res, controller=controller.name, dt=dt, meta=meta)
-
-
-def benchmark_simulation(duration: float = 10.0, dt: float = 1e-3, repeats: int = 3) -> dict:
-    """Speed of the RR closed loop (paper's K, circle, 1 kHz, RK4, one core).
-
-    Returns:
-        ``sim_rr_realtime_factor`` (simulated seconds per wall second, best of
-        ``repeats``), ``pinocchio_floor_ratio`` (wall time over the time of the same
-        Pinocchio calls alone: 4 ABA + 1 RNEA per tick), and the raw timings [s].
-    """
-    from rbctrl.control.paper import PAPER_K
-    from rbctrl.model.robot import Robot
-    from rbctrl.trajectories import Circle, circle_trajectory, planar_rr
-
-    robot = Robot.from_name("rr_planar")
-    arm = planar_rr(robot)
-    circle = Circle(arm.origin + 0.3 * arm.axis1, arm.axis1, arm.axis2, 0.1, 4.0)
-    traj = circle_trajectory(robot, circle)
-    ctrl = ComputedTorque(robot, PAPER_K, name="paper")
-    wall = math.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        simulate(robot, ctrl, traj, duration=duration, dt=dt)
-        wall = min(wall, time.perf_counter() - t0)
-    n_ticks = round(duration / dt)
-    m, d = robot.model, robot.model.createData()
-    q, v, x = np.array([0.1, 0.2]), np.array([0.3, 0.4]), np.array([0.5, 0.6])
-    floor = math.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(n_ticks):
-            pin.rnea(m, d, q, v, x)
-            pin.aba(m, d, q, v, x)
-            pin.aba(m, d, q, v, x)
-            pin.aba(m, d, q, v, x)
-            pin.aba(m, d, q, v, x)
-        floor = min(floor, time.perf_counter() - t0)
-    return {
-        "sim_rr_realtime_factor": duration / wall,
-        "pinocchio_floor_ratio": wall / floor,
-        "sim_rr_wall_s": wall,
-        "pinocchio_floor_s": floor,
-        "ticks": n_ticks,
-        "dt_s": dt,
-    }
