@@ -11,8 +11,9 @@ import pinocchio as pin
 from rbctrl.control.controller import ComputedTorque
 from rbctrl.control.paper import PAPER_K
 from rbctrl.model.robot import Robot
+from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
 from rbctrl.simulation.simulator import simulate
-from rbctrl.simulation.trajectories import Circle, circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle
 
 __all__ = ["benchmark_simulation"]
 

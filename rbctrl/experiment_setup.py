@@ -13,7 +13,8 @@ import numpy as np
 
 from rbctrl.control.controller import ComputedTorque, check_gains
 from rbctrl.errors import InvalidInputError
-from rbctrl.simulation.trajectories import Circle, planar_rr
+from rbctrl.simulation.inverse_kinematics import planar_rr
+from rbctrl.simulation.trajectories import Circle
 
 __all__ = [
     "build_controllers",

@@ -37,8 +37,9 @@ from rbctrl.experiment_setup import (
 )
 from rbctrl.metrics import Metrics, compute_metrics
 from rbctrl.montecarlo import MonteCarloResult, run_monte_carlo
+from rbctrl.simulation.inverse_kinematics import circle_trajectory
 from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
-from rbctrl.simulation.trajectories import Hold, JointStep, circle_trajectory
+from rbctrl.simulation.trajectories import Hold, JointStep
 
 __all__ = [
     "CIRCLE_NOISE",

@@ -6,9 +6,10 @@ import pytest
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.controller import ComputedTorque
 from rbctrl.errors import DivergenceError
+from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
 from rbctrl.simulation.loop import check_divergence
 from rbctrl.simulation.simulator import SensorNoise, StepDisturbance, simulate
-from rbctrl.simulation.trajectories import Circle, JointStep, circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle, JointStep
 
 
 @pytest.fixture(scope="module")

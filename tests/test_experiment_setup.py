@@ -14,7 +14,7 @@ from rbctrl.experiment_setup import (
     step_goal,
 )
 from rbctrl.model.robot import Robot
-from rbctrl.simulation.trajectories import planar_rr
+from rbctrl.simulation.inverse_kinematics import planar_rr
 
 
 def test_rr_starts_extended_and_steps_by_the_paper_angles(rr):

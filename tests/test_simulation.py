@@ -12,12 +12,13 @@ from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.control.controller import ComputedTorque, closed_loop_matrix
 from rbctrl.errors import DivergenceError, InvalidInputError, SimulationError
+from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
 from rbctrl.simulation.simulator import (
     SensorNoise,
     StepDisturbance,
     simulate,
 )
-from rbctrl.simulation.trajectories import Circle, Hold, JointStep, circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle, Hold, JointStep
 
 
 @pytest.fixture(scope="module")

@@ -4,14 +4,8 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.simulation.trajectories import (
-    Circle,
-    Hold,
-    JointStep,
-    Quintic,
-    circle_trajectory,
-    planar_rr,
-)
+from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle, Hold, JointStep, Quintic
 
 
 def _fd_consistent(t, q, qd, qdd, tol):
