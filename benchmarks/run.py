@@ -54,7 +54,7 @@ def campaign_scaling(quick: bool) -> dict:
     from concurrent.futures import ProcessPoolExecutor
 
     from rbctrl.control.baselines import PAPER_K, pd_gain
-    from rbctrl.experiments import run_monte_carlo
+    from rbctrl.experiments.scenarios import run_monte_carlo
 
     robot = Robot.from_name("rr_planar")
     gains = {"hinf": PAPER_K, "pd": pd_gain(2)}

@@ -31,7 +31,13 @@ from rbctrl.errors import (
     UnsafePathError,
     UrdfError,
 )
-from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.experiments.scenarios import (
+    claims,
+    run_circle,
+    run_disturbance,
+    run_monte_carlo,
+    run_step,
+)
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model

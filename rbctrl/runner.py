@@ -18,7 +18,13 @@ from rbctrl.animation import ExportInfo, Track, export_animation
 from rbctrl.core.io import read_json, write_atomic, write_json
 from rbctrl.design import LoadedDesign, load_design
 from rbctrl.errors import DesignFileError, SimulationError
-from rbctrl.experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.experiments.scenarios import (
+    claims,
+    run_circle,
+    run_disturbance,
+    run_monte_carlo,
+    run_step,
+)
 from rbctrl.plots import (
     plot_circle,
     plot_disturbance_error,

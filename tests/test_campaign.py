@@ -1,4 +1,4 @@
-"""Tests of rbctrl.campaign: seeding, executors (threads, Dask) and the progress line."""
+"""Tests of rbctrl.experiments.campaign: seeding, executors (threads, Dask) and the progress line."""
 
 import pickle
 from concurrent.futures import ThreadPoolExecutor
@@ -6,10 +6,10 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
-from rbctrl.experiments import run_monte_carlo
+from rbctrl.experiments.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.experiments.scenarios import run_monte_carlo
 
 
 def _square(x):

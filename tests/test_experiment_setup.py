@@ -1,11 +1,11 @@
-"""Tests of rbctrl.experiment_setup: start configuration, step goal, circle, controllers."""
+"""Tests of rbctrl.experiments.setup: start configuration, step goal, circle, controllers."""
 
 import numpy as np
 import pytest
 
 from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import InvalidInputError
-from rbctrl.experiment_setup import (
+from rbctrl.experiments.setup import (
     build_controllers,
     default_circle,
     jsonable,

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.experiments on short horizons (RR arm and UR5)."""
+"""Tests of rbctrl.experiments.scenarios on short horizons (RR arm and UR5)."""
 
 import json
 
@@ -7,7 +7,7 @@ import pytest
 
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
-from rbctrl.experiments import (
+from rbctrl.experiments.scenarios import (
     claims,
     run_circle,
     run_disturbance,

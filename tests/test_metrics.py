@@ -1,4 +1,4 @@
-"""Tests of rbctrl.metrics against closed-form curves."""
+"""Tests of rbctrl.experiments.metrics against closed-form curves."""
 
 import math
 from types import SimpleNamespace
@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from rbctrl.metrics import compute_metrics, overshoot, settling_time, workspace_error
+from rbctrl.experiments.metrics import compute_metrics, overshoot, settling_time, workspace_error
 from rbctrl.model.robot import Robot
 
 

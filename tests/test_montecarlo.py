@@ -1,12 +1,12 @@
-"""Tests of rbctrl.montecarlo: the Fig. 7 mass-dispersion experiment."""
+"""Tests of rbctrl.experiments.montecarlo: the Fig. 7 mass-dispersion experiment."""
 
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
 from rbctrl.control.baselines import PAPER_K, pd_gain
-from rbctrl.experiments import run_step
-from rbctrl.montecarlo import run_monte_carlo
+from rbctrl.experiments.montecarlo import run_monte_carlo
+from rbctrl.experiments.scenarios import run_step
 
 GAINS = {"hinf": PAPER_K, "pd": pd_gain(2)}
 

@@ -3,7 +3,7 @@
 from rbctrl import plots
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
-from rbctrl.experiments import run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.experiments.scenarios import run_circle, run_disturbance, run_monte_carlo, run_step
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

@@ -1,9 +1,9 @@
 """The Monte Carlo experiment of Fig. 7: step responses of mass-perturbed plants.
 
 Every link mass is scaled by s ~ N(1, ``spread``²) (default 1 % standard deviation),
-independently per plant (:func:`rbctrl.campaign.sample_mass_plants`, seeded); each plant
-runs the step of :mod:`rbctrl.experiments` (at rest at θ₀, no noise) under every
-controller, as one job of :func:`rbctrl.campaign.run_campaign` on any executor. The
+independently per plant (:func:`rbctrl.experiments.campaign.sample_mass_plants`, seeded); each plant
+runs the step of :mod:`rbctrl.experiments.scenarios` (at rest at θ₀, no noise) under every
+controller, as one job of :func:`rbctrl.experiments.campaign.run_campaign` on any executor. The
 dispersion of θ(t) across the plants is the measure of robustness.
 """
 
@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rbctrl.campaign import PlantSpec, run_campaign, sample_mass_plants
 from rbctrl.control.controller import ComputedTorque
-from rbctrl.experiment_setup import build_controllers, jsonable, start_or, step_goal
-from rbctrl.metrics import compute_metrics
+from rbctrl.experiments.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.experiments.metrics import compute_metrics
+from rbctrl.experiments.setup import build_controllers, jsonable, start_or, step_goal
 from rbctrl.simulation.simulator import simulate
 from rbctrl.simulation.trajectories import JointStep
 

@@ -27,7 +27,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rbctrl.experiment_setup import (
+from rbctrl.experiments.metrics import Metrics, compute_metrics
+from rbctrl.experiments.montecarlo import MonteCarloResult, run_monte_carlo
+from rbctrl.experiments.setup import (
     build_controllers,
     default_circle,
     jsonable,
@@ -35,8 +37,6 @@ from rbctrl.experiment_setup import (
     start_or,
     step_goal,
 )
-from rbctrl.metrics import Metrics, compute_metrics
-from rbctrl.montecarlo import MonteCarloResult, run_monte_carlo
 from rbctrl.simulation.inverse_kinematics import circle_trajectory
 from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.simulation.trajectories import Hold, JointStep

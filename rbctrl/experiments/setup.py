@@ -1,8 +1,8 @@
 """What every experiment starts from: θ₀, the step goal, the circle, the controllers.
 
 The choices (start configuration, step size, circle geometry) are stated once, in the
-docstring of :mod:`rbctrl.experiments`; this module implements them for
-:mod:`rbctrl.experiments` and :mod:`rbctrl.montecarlo`.
+docstring of :mod:`rbctrl.experiments.scenarios`; this module implements them for
+:mod:`rbctrl.experiments.scenarios` and :mod:`rbctrl.experiments.montecarlo`.
 """
 
 from __future__ import annotations
@@ -54,7 +54,7 @@ def build_controllers(robot, gains, saturate: bool) -> dict[str, ComputedTorque]
 
 
 def start_configuration(robot) -> np.ndarray:
-    """θ₀ of the experiments (see :mod:`rbctrl.experiments`), shape (nq,) [rad].
+    """θ₀ of the experiments (see :mod:`rbctrl.experiments.scenarios`), shape (nq,) [rad].
 
     θ = 0 for a planar RR arm; otherwise the largest σ_min of the tip Jacobian among the
     neutral configuration and 64 draws (seed 0) within ±1.5 rad of it.
@@ -88,7 +88,7 @@ def step_goal(robot, q0) -> np.ndarray:
 
 
 def default_circle(robot, q0, *, period: float = 4.0) -> Circle:
-    """The workspace circle of the experiments (see :mod:`rbctrl.experiments`).
+    """The workspace circle of the experiments (see :mod:`rbctrl.experiments.scenarios`).
 
     Args:
         robot: The arm. q0: Start configuration [rad] (non-planar arms: the circle
