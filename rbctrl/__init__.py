@@ -11,7 +11,6 @@ Sign convention, used everywhere: e = θᵈ − θ, x = [e; ė], u = −K x.
 from __future__ import annotations
 
 from rbctrl._version import __version__
-from rbctrl.animation import ExportInfo, Track, export_animation, render_html
 from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.control.controller import ComputedTorque, closed_loop_poles
 from rbctrl.design import Design, LoadedDesign, load_design, run_design
@@ -39,6 +38,7 @@ from rbctrl.experiments.scenarios import (
     run_step,
 )
 from rbctrl.model.robot import Robot
+from rbctrl.outputs.animation import ExportInfo, Track, export_animation, render_html
 from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
 from rbctrl.polytope.coverage import coverage

@@ -12,9 +12,9 @@ from pathlib import Path
 from rbctrl.core.progress import Progress
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
+from rbctrl.outputs.tables import bounds_table
 from rbctrl.polytope.build import build_polytope
 from rbctrl.polytope.coverage import coverage
-from rbctrl.tables import bounds_table
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertaintySpec, load_spec
 

@@ -14,7 +14,6 @@ from pathlib import Path
 import numpy as np
 
 from rbctrl._version import __version__
-from rbctrl.animation import ExportInfo, Track, export_animation
 from rbctrl.core.io import read_json, write_atomic, write_json
 from rbctrl.design import LoadedDesign, load_design
 from rbctrl.errors import DesignFileError, SimulationError
@@ -25,7 +24,8 @@ from rbctrl.experiments.scenarios import (
     run_monte_carlo,
     run_step,
 )
-from rbctrl.plots import (
+from rbctrl.outputs.animation import ExportInfo, Track, export_animation
+from rbctrl.outputs.plots import (
     plot_circle,
     plot_disturbance_error,
     plot_disturbance_torque,

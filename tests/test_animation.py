@@ -1,4 +1,4 @@
-"""Tests of rbctrl.animation and rbctrl.recorder: serverless meshcat export to one HTML file."""
+"""Tests of rbctrl.outputs.animation and .recorder: serverless meshcat export to one HTML file."""
 
 from __future__ import annotations
 
@@ -17,9 +17,9 @@ import pytest
 import umsgpack
 from meshcat.animation import Animation
 
-from rbctrl.animation import Track, export_animation, render_html
 from rbctrl.errors import ExportError, InvalidInputError, UnsafePathError
-from rbctrl.recorder import RecorderWindow
+from rbctrl.outputs.animation import Track, export_animation, render_html
+from rbctrl.outputs.recorder import RecorderWindow
 
 RR_URDF = Path(__file__).resolve().parents[1] / "urdf" / "rr_planar.urdf"
 SHARE = Path(pin.__file__).resolve().parents[4] / "share"

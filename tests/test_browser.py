@@ -10,7 +10,7 @@ import pinocchio as pin
 import pytest
 from chromium import require_chromium, run_page
 
-from rbctrl.animation import Track, export_animation
+from rbctrl.outputs.animation import Track, export_animation
 
 RR_URDF = Path(__file__).resolve().parents[1] / "urdf" / "rr_planar.urdf"
 

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.experiments.campaign: seeding, executors (threads, Dask) and the progress line."""
+"""Tests of rbctrl.experiments.campaign: seeding, executors (threads, Dask), the progress line."""
 
 import pickle
 from concurrent.futures import ThreadPoolExecutor

@@ -1,9 +1,9 @@
-"""Tests of rbctrl.plots: every figure is written as a PNG file."""
+"""Tests of rbctrl.outputs.plots: every figure is written as a PNG file."""
 
-from rbctrl import plots
 from rbctrl.control.baselines import PAPER_K
 from rbctrl.control.baselines import pd_gain as pd_gains
 from rbctrl.experiments.scenarios import run_circle, run_disturbance, run_monte_carlo, run_step
+from rbctrl.outputs import plots
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.report: one offline page, escaped text, embedded figures."""
+"""Tests of rbctrl.outputs.report: one offline page, escaped text, embedded figures."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from rbctrl.report import Section, matrix_html, render_report, write_report  # noqa: E402
+from rbctrl.outputs.report import Section, matrix_html, render_report, write_report  # noqa: E402
 
 
 def test_text_is_escaped_and_figures_embedded(tmp_path):

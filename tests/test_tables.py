@@ -1,10 +1,10 @@
-"""Tests of rbctrl.tables: Tables 2–4 as text."""
+"""Tests of rbctrl.outputs.tables: Tables 2–4 as text."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.tables import bounds_table
+from rbctrl.outputs.tables import bounds_table
 
 
 def test_paper_columns_only_when_shapes_match():

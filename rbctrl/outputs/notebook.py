@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from rbctrl.errors import InvalidInputError
-from rbctrl.report import table_html
+from rbctrl.outputs.report import table_html
 
 __all__ = ["html_table", "inline_html", "quick_mode"]
 

@@ -11,10 +11,10 @@ Its joint trajectory :math:`q(t)` is resampled on a common grid :math:`t_k = t_0
 with :math:`{}^{0}M_g` from ``pin.forwardKinematics`` + ``pin.updateGeometryPlacements``
 and :math:`T_\\text{shape}` turning three.js's y-axis cylinders onto coal's z-axis. The
 key-frames become a meshcat :class:`~meshcat.animation.Animation` (meshcat's play, pause,
-reset and time scrubber), recorded by :class:`~rbctrl.recorder.RecorderWindow`: no
+reset and time scrubber), recorded by :class:`~rbctrl.outputs.recorder.RecorderWindow`: no
 server, no port, no process, no network at view time.
 
-The shapes themselves come from :mod:`rbctrl.visuals`, which also enforces the no-leak
+The shapes themselves come from :mod:`rbctrl.outputs.visuals`, which also enforces the no-leak
 rule: mesh triangles are taken from the geometry Pinocchio already loaded, never from a
 file (textures are dropped; colours kept: URDF material or the track's colour), and a mesh
 whose source file lies outside ``allowed_roots`` (folders, or exact files such as
@@ -36,8 +36,8 @@ from meshcat.animation import Animation
 
 from rbctrl.core.io import write_atomic
 from rbctrl.errors import ExportError, InvalidInputError
-from rbctrl.recorder import RecorderWindow
-from rbctrl.visuals import Shape, robot_shapes, shape_material
+from rbctrl.outputs.recorder import RecorderWindow
+from rbctrl.outputs.visuals import Shape, robot_shapes, shape_material
 
 __all__ = ["ExportInfo", "Track", "export_animation", "render_html"]
 
