@@ -17,9 +17,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from rbctrl.model.robot import Robot  # noqa: E402
-from rbctrl.pipeline import load_robot_and_spec  # noqa: E402
 from rbctrl.uncertainty._reference import sample_error_models_naive  # noqa: E402
 from rbctrl.uncertainty.sampling import sample_error_models  # noqa: E402
+from rbctrl.workflow.pipeline import load_robot_and_spec  # noqa: E402
 
 
 def _best(fn, repeat: int) -> float:

@@ -13,7 +13,6 @@ from __future__ import annotations
 from rbctrl._version import __version__
 from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.control.controller import ComputedTorque, closed_loop_poles
-from rbctrl.design import Design, LoadedDesign, load_design, run_design
 from rbctrl.errors import (
     DesignFileError,
     DivergenceError,
@@ -39,10 +38,8 @@ from rbctrl.experiments.scenarios import (
 )
 from rbctrl.model.robot import Robot
 from rbctrl.outputs.animation import ExportInfo, Track, export_animation, render_html
-from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
 from rbctrl.polytope.coverage import coverage
-from rbctrl.runner import run_animate, run_simulate
 from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
@@ -51,6 +48,9 @@ from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
+from rbctrl.workflow.design import Design, LoadedDesign, load_design, run_design
+from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
+from rbctrl.workflow.runner import run_animate, run_simulate
 
 __all__ = [
     "PAPER_K",

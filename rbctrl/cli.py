@@ -121,7 +121,7 @@ def _info(args) -> int:
 
 def _uncertainty(args) -> int:
     from rbctrl.core.io import write_json
-    from rbctrl.pipeline import run_uncertainty
+    from rbctrl.workflow.pipeline import run_uncertainty
 
     result = run_uncertainty(
         args.robot,
@@ -139,7 +139,7 @@ def _uncertainty(args) -> int:
 
 
 def _design(args) -> int:
-    from rbctrl.design import run_design
+    from rbctrl.workflow.design import run_design
 
     design = run_design(
         args.robot,
@@ -163,7 +163,7 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
-    from rbctrl.runner import run_simulate
+    from rbctrl.workflow.runner import run_simulate
 
     run_simulate(
         args.design,
@@ -180,7 +180,7 @@ def _simulate(args) -> int:
 
 
 def _animate(args) -> int:
-    from rbctrl.runner import run_animate
+    from rbctrl.workflow.runner import run_animate
 
     info = run_animate(args.results, args.out, experiment=args.experiment)
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
@@ -188,7 +188,7 @@ def _animate(args) -> int:
 
 
 def _demo(args) -> int:
-    from rbctrl.demo import run_demo
+    from rbctrl.workflow.demo import run_demo
 
     out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
     print(f"report: {out / 'report.html'}")

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.demo: the whole case study writes an offline report folder."""
+"""Tests of rbctrl.workflow.demo: the whole case study writes an offline report folder."""
 
 from __future__ import annotations
 

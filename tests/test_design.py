@@ -1,4 +1,4 @@
-"""Tests of rbctrl.design: the end-to-end design, its certificate and design.json."""
+"""Tests of rbctrl.workflow.design: the end-to-end design, its certificate and design.json."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ import json
 import numpy as np
 import pytest
 
-from rbctrl.design import load_design, run_design
 from rbctrl.errors import DesignFileError
-from rbctrl.pipeline import run_uncertainty
 from rbctrl.synthesis.lmi import GainBlowupWarning
+from rbctrl.workflow.design import load_design, run_design
+from rbctrl.workflow.pipeline import run_uncertainty
 
 
 @pytest.fixture(scope="module")

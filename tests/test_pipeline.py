@@ -1,10 +1,10 @@
-"""Tests of rbctrl.pipeline: the uncertainty step and its fresh samples."""
+"""Tests of rbctrl.workflow.pipeline: the uncertainty step and its fresh samples."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from rbctrl.pipeline import fresh_seed, run_uncertainty
+from rbctrl.workflow.pipeline import fresh_seed, run_uncertainty
 
 
 def test_fresh_samples_are_independent():

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.runner: results.json, figures, reproducibility and the animation."""
+"""Tests of rbctrl.workflow.runner: results.json, figures, reproducibility and the animation."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ import json
 import numpy as np
 import pytest
 
-from rbctrl.design import run_design
 from rbctrl.errors import DesignFileError, SimulationError
-from rbctrl.pipeline import run_uncertainty
-from rbctrl.runner import run_animate, run_simulate
+from rbctrl.workflow.design import run_design
+from rbctrl.workflow.pipeline import run_uncertainty
+from rbctrl.workflow.runner import run_animate, run_simulate
 
 
 @pytest.fixture(scope="module")

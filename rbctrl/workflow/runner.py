@@ -15,7 +15,6 @@ import numpy as np
 
 from rbctrl._version import __version__
 from rbctrl.core.io import read_json, write_atomic, write_json
-from rbctrl.design import LoadedDesign, load_design
 from rbctrl.errors import DesignFileError, SimulationError
 from rbctrl.experiments.scenarios import (
     claims,
@@ -32,6 +31,7 @@ from rbctrl.outputs.plots import (
     plot_monte_carlo,
     plot_step,
 )
+from rbctrl.workflow.design import LoadedDesign, load_design
 
 __all__ = ["EXPERIMENTS", "SimulationRun", "results_metrics", "run_animate", "run_simulate"]
 

@@ -19,7 +19,6 @@ from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.core.io import read_json, write_json
 from rbctrl.errors import DesignFileError
 from rbctrl.model.robot import Robot
-from rbctrl.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
 from rbctrl.synthesis.cutting_plane import synthesize_with_cuts
@@ -32,6 +31,7 @@ from rbctrl.synthesis.lmi import (
 )
 from rbctrl.synthesis.regions import PoleRegion
 from rbctrl.synthesis.verification import SampleCheck, check_samples
+from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 
 __all__ = ["CONVENTION", "REQUIRED_KEYS", "Design", "LoadedDesign", "load_design", "run_design"]
 

@@ -16,11 +16,11 @@ import numpy as np
 
 from rbctrl.control.paper import TABLE1, TABLE2, TABLE3, TABLE4
 from rbctrl.core.io import write_json
-from rbctrl.design import run_design
 from rbctrl.outputs.report import Section, matrix_html, table_html, write_report
-from rbctrl.pipeline import run_uncertainty
-from rbctrl.runner import run_animate, run_simulate
 from rbctrl.uncertainty.reproduction import paper_reading_tables
+from rbctrl.workflow.design import run_design
+from rbctrl.workflow.pipeline import run_uncertainty
+from rbctrl.workflow.runner import run_animate, run_simulate
 
 __all__ = ["run_demo"]
 
