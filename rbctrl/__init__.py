@@ -48,7 +48,8 @@ from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
-from rbctrl.workflow.design import Design, LoadedDesign, load_design, run_design
+from rbctrl.workflow.design import Design, run_design
+from rbctrl.workflow.design_file import LoadedDesign, load_design
 from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.workflow.runner import run_animate, run_simulate
 

@@ -9,7 +9,8 @@ import pytest
 
 from rbctrl.errors import DesignFileError
 from rbctrl.synthesis.lmi import GainBlowupWarning
-from rbctrl.workflow.design import load_design, run_design
+from rbctrl.workflow.design import run_design
+from rbctrl.workflow.design_file import load_design
 from rbctrl.workflow.pipeline import run_uncertainty
 
 

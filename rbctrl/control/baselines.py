@@ -14,7 +14,7 @@ from rbctrl.errors import InvalidInputError
 from rbctrl.polytope.build import Vertex
 from rbctrl.synthesis.verification import closed_loop, hinf_norm
 
-__all__ = ["PAPER_K", "closed_loop_gamma", "pd_gain"]
+__all__ = ["PAPER_K", "baseline_gains", "closed_loop_gamma", "pd_gain"]
 
 
 def pd_gain(n: int, omega_n: float = 1.8, zeta: float = 1.0) -> np.ndarray:
@@ -51,3 +51,18 @@ def closed_loop_gamma(K, vertices: Sequence[Vertex], weights) -> float:
         )
     C, D = weights.matrices(vs[0].n)
     return max(hinf_norm(*closed_loop(v, K, C, D)) for v in vs)
+
+
+def baseline_gains(n: int, vertices: Sequence[Vertex], weights) -> dict[str, dict]:
+    """The baselines a design is compared with, each with its γ on the same vertices.
+
+    ``"pd"`` is :func:`pd_gain` for n joints; for n = 2 also ``"paper"``, the paper's K
+    (:data:`~rbctrl.control.paper.PAPER_K`). Each entry is ``{"K": (n, 2n) array, "gamma":
+    closed_loop_gamma(K, vertices, weights)}``.
+    """
+    gains = {"pd": {"K": pd_gain(n)}}
+    if n == 2:
+        gains["paper"] = {"K": np.array(PAPER_K)}
+    for entry in gains.values():
+        entry["gamma"] = closed_loop_gamma(entry["K"], vertices, weights)
+    return gains

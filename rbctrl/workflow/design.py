@@ -1,8 +1,6 @@
 """A complete design: samples → polytope → K, γ → certificate, and its ``design.json``.
 
-``design.json`` is the contract between ``rbctrl design`` and ``rbctrl simulate`` (and any
-other tool): its keys are listed in :data:`REQUIRED_KEYS`; matrices are nested lists, the
-vertices carry B = [0; η] and B1 = [0; φ] as in Eq. (21).
+The file's schema and its loader are in :mod:`rbctrl.workflow.design_file`.
 """
 
 from __future__ import annotations
@@ -10,14 +8,12 @@ from __future__ import annotations
 import os
 import warnings
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from rbctrl._version import __version__
-from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
-from rbctrl.core.io import read_json, write_json
-from rbctrl.errors import DesignFileError
+from rbctrl.control.baselines import baseline_gains
+from rbctrl.core.io import write_json
 from rbctrl.model.robot import Robot
 from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
@@ -31,16 +27,11 @@ from rbctrl.synthesis.lmi import (
 )
 from rbctrl.synthesis.regions import PoleRegion
 from rbctrl.synthesis.verification import SampleCheck, check_samples
+from rbctrl.workflow.design_file import CONVENTION
 from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 
-__all__ = ["CONVENTION", "REQUIRED_KEYS", "Design", "LoadedDesign", "load_design", "run_design"]
+__all__ = ["N_CERTIFY", "Design", "run_design"]
 
-CONVENTION = "x = [e; de], e = q_ref - q, u = -K x"
-REQUIRED_KEYS = {
-    "robot": ("name", "urdf", "nv", "joints"),
-    "controller": ("K", "gamma", "status", "solver"),
-    "baselines": ("pd",),
-}
 #: Fresh plants used to certify a design (the H∞ norm of each is computed independently).
 N_CERTIFY = 1000
 
@@ -207,8 +198,12 @@ def run_design(
             verbose=verbose,
         )
     method = "paper" if paper and polytope == "auto" else polytope
-    poly = build_polytope(unc.samples, method)
-    cov = coverage(poly, unc.fresh)
+    if method in unc.polytopes:
+        poly = unc.polytopes[method]
+        cov = unc.coverage[poly.method]
+    else:
+        poly = build_polytope(unc.samples, method)
+        cov = coverage(poly, unc.fresh)
     weights = DEFAULT_WEIGHTS if rho is None else Weights(rho=rho)
     kwargs = {"region": _region(alpha, radius, damping), "weights": weights}
     if k_bound is not None and not paper:
@@ -226,63 +221,8 @@ def run_design(
     check = check_samples(
         result.K, result.gamma, unc.fresh.eta[::step], unc.fresh.phi[::step], result.weights
     )
-    n = unc.robot.nv
-    baselines = {"pd": {"K": pd_gain(n)}}
-    if n == 2:
-        baselines["paper"] = {"K": np.array(PAPER_K)}
-    for b in baselines.values():
-        b["gamma"] = closed_loop_gamma(b["K"], result.vertices, result.weights)
+    baselines = baseline_gains(unc.robot.nv, result.vertices, result.weights)
     design = Design(unc, poly, cov, result, check, baselines)
     if out is not None:
         write_json(out, design.to_dict())
     return design
-
-
-@dataclass(frozen=True)
-class LoadedDesign:
-    """A design.json read back: the robot it is for and the gains to compare."""
-
-    robot: Robot
-    gains: dict[str, np.ndarray]
-    data: dict
-    path: Path | None = None
-
-
-def load_design(path: str | os.PathLike[str]) -> LoadedDesign:
-    """Read design.json, check its keys, rebuild its robot and check the robot matches.
-
-    Raises:
-        DesignFileError: Unreadable, missing keys, non-finite gains, or another robot.
-    """
-    data = read_json(path, what="design file")
-    for block, keys in REQUIRED_KEYS.items():
-        if not isinstance(data.get(block), dict):
-            raise DesignFileError(f"{path}: missing block {block!r}", value=block)
-        missing = [k for k in keys if k not in data[block]]
-        if missing:
-            raise DesignFileError(f"{path}: {block} lacks keys {missing}", value=missing)
-    info = data["robot"]
-    src = Path(info["urdf"])
-    robot = Robot.from_urdf(
-        src, package_dirs=info.get("package_dirs") or None, tip=info.get("tip"), name=info["name"]
-    )
-    if robot.nv != info["nv"] or list(robot.joint_names) != list(info["joints"]):
-        raise DesignFileError(
-            f"{path} is for joints {info['joints']}, but {src} has {list(robot.joint_names)}",
-            value=info["joints"],
-        )
-    gains = {"hinf": data["controller"]["K"]}
-    gains.update({name: b["K"] for name, b in data["baselines"].items()})
-    out = {}
-    for name, K in gains.items():
-        try:
-            arr = np.asarray(K, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise DesignFileError(f"{path}: gain {name!r} is not numeric", value=name) from exc
-        if arr.shape != (robot.nv, 2 * robot.nv) or not np.all(np.isfinite(arr)):
-            raise DesignFileError(
-                f"{path}: gain {name!r} must be a finite {robot.nv}x{2 * robot.nv} matrix",
-                value=name,
-            )
-        out[name] = arr
-    return LoadedDesign(robot, out, data, Path(path).absolute())

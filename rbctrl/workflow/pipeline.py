@@ -6,14 +6,13 @@ writes files only where told to (atomically).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 
 from rbctrl.core.progress import Progress
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
 from rbctrl.outputs.tables import bounds_table
-from rbctrl.polytope.build import build_polytope
+from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertaintySpec, load_spec
@@ -53,6 +52,8 @@ class UncertaintyResult:
         fresh: Independent samples for coverage and certification.
         coverage: Method → fraction of ``fresh`` inside its polytope.
         n_vertices: Method → vertex count.
+        polytopes: Requested method ("paper", "auto") → the polytope built from ``samples``
+            (:func:`rbctrl.workflow.design.run_design` reuses it instead of rebuilding).
     """
 
     robot: Robot
@@ -61,6 +62,7 @@ class UncertaintyResult:
     fresh: ErrorModelSamples
     coverage: dict[str, float]
     n_vertices: dict[str, int]
+    polytopes: dict[str, Polytope] = field(default_factory=dict, repr=False)
 
     def to_dict(self) -> dict:
         """The JSON of ``rbctrl uncertainty --json`` (matrices as nested lists)."""
@@ -122,14 +124,11 @@ def run_uncertainty(
         seed=fresh_seed(seed),
         progress=Progress("fresh samples", enabled=verbose),
     )
-    cov, nv = {}, {}
+    cov, nv, polys = {}, {}, {}
     for method in ("paper", "auto"):
         poly = build_polytope(samples, method)
         name = poly.method
         cov[name] = coverage(poly, fresh)
         nv[name] = len(poly.vertices)
-    return UncertaintyResult(robot, spec, samples, fresh, cov, nv)
-
-
-def _as_path(p) -> Path | None:
-    return None if p is None else Path(p)
+        polys[method] = poly
+    return UncertaintyResult(robot, spec, samples, fresh, cov, nv, polys)

@@ -31,7 +31,7 @@ from rbctrl.outputs.plots import (
     plot_monte_carlo,
     plot_step,
 )
-from rbctrl.workflow.design import LoadedDesign, load_design
+from rbctrl.workflow.design_file import LoadedDesign, load_design
 
 __all__ = ["EXPERIMENTS", "SimulationRun", "results_metrics", "run_animate", "run_simulate"]
 
