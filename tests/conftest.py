@@ -7,8 +7,13 @@ from pathlib import Path
 
 import pytest
 
-# The known-answer problems of benchmarks/ (bench_lmi, bench_simulation) are test fixtures too.
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+# Tests mirror the sub-packages and run with --import-mode=importlib (two test_checks.py);
+# the helpers beside this file (chromium.py) and the known-answer problems of benchmarks/
+# (bench_lmi, bench_simulation) are importable by name.
+_HERE = Path(__file__).resolve().parent
+for _path in (_HERE, _HERE.parent / "benchmarks"):
+    if str(_path) not in sys.path:
+        sys.path.insert(0, str(_path))
 
 
 @pytest.fixture(scope="session")

@@ -1,7 +1,7 @@
 """Tests of rbctrl.simulation.simulator: ZOH + RK4 closed loop, stick-slip, noise, bad input.
 
 The plant step is tested in test_plant.py, the two loops against each other in
-test_control_loop.py.
+test_loop.py.
 """
 
 import numpy as np

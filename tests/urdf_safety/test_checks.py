@@ -26,7 +26,7 @@ from rbctrl.urdf_safety.checks import MAX_JOINTS, MAX_URDF_BYTES, UrdfReport, va
 
 SHARE = Path("/work/venv/lib/python3.11/site-packages/cmeel.prefix/share")
 ROBOTS = SHARE / "example-robot-data" / "robots"
-RR_PLANAR = Path(__file__).resolve().parents[1] / "urdf" / "rr_planar.urdf"
+RR_PLANAR = Path(__file__).resolve().parents[2] / "urdf" / "rr_planar.urdf"
 REQUIRED = [
     ROBOTS / "ur_description/urdf/ur5_robot.urdf",
     ROBOTS / "panda_description/urdf/panda.urdf",

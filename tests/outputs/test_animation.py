@@ -21,7 +21,7 @@ from rbctrl.errors import ExportError, InvalidInputError, UnsafePathError
 from rbctrl.outputs.animation import Track, export_animation, render_html
 from rbctrl.outputs.recorder import RecorderWindow
 
-RR_URDF = Path(__file__).resolve().parents[1] / "urdf" / "rr_planar.urdf"
+RR_URDF = Path(__file__).resolve().parents[2] / "urdf" / "rr_planar.urdf"
 SHARE = Path(pin.__file__).resolve().parents[4] / "share"
 UR5_URDF = SHARE / "example-robot-data" / "robots" / "ur_description" / "urdf" / "ur5_robot.urdf"
 L1 = L2 = 0.25  # [m], link lengths of the RR arm (Table 1 of the paper)
