@@ -1,9 +1,11 @@
 """rbctrl: certified robust H∞ computed-torque control of serial arms, from a URDF.
 
-The pipeline, one module per step::
+The pipeline, one sub-package per step (each imports only from those to its left)::
 
-    URDF ─► model ─► uncertainty ─► sampling ─► polytope ─► synthesis ─► controller
-         ─► simulation ─► plots / animation / report
+    urdf_safety ─► model ─► uncertainty ─► polytope ─► synthesis ─► control
+         ─► simulation ─► experiments ─► outputs ─► workflow ─► cli
+
+with ``errors``, ``_version`` and ``core`` (io, checks, progress) at the ground.
 
 Sign convention, used everywhere: e = θᵈ − θ, x = [e; ė], u = −K x.
 """
@@ -29,7 +31,9 @@ from rbctrl.errors import (
     UnsafePathError,
     UrdfError,
 )
+from rbctrl.experiments.metrics import Metrics
 from rbctrl.experiments.scenarios import (
+    ExperimentResult,
     claims,
     run_circle,
     run_disturbance,
@@ -40,7 +44,9 @@ from rbctrl.model.robot import Robot
 from rbctrl.outputs.animation import ExportInfo, Track, export_animation, render_html
 from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
 from rbctrl.polytope.coverage import coverage
+from rbctrl.simulation.inverse_kinematics import circle_trajectory
 from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
+from rbctrl.simulation.trajectories import Circle, Hold, JointStep, Quintic, Tabulated
 from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
 from rbctrl.synthesis.regions import PoleRegion, region_violation
@@ -54,23 +60,29 @@ from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.workflow.runner import run_animate, run_simulate
 
 __all__ = [
-    "PAPER_K",
+    "Circle",
     "ComputedTorque",
     "CutSynthesisResult",
     "Design",
     "DesignFileError",
     "DivergenceError",
     "ErrorModelSamples",
+    "ExperimentResult",
     "ExportError",
     "ExportInfo",
     "GainBlowupWarning",
+    "Hold",
     "InfeasibleError",
     "InvalidInputError",
+    "JointStep",
     "LoadedDesign",
+    "Metrics",
     "ModelError",
+    "PAPER_K",
     "PoleRegion",
     "Polytope",
     "PolytopeError",
+    "Quintic",
     "RbctrlError",
     "Robot",
     "SampleCheck",
@@ -81,6 +93,7 @@ __all__ = [
     "StepDisturbance",
     "SynthesisError",
     "SynthesisResult",
+    "Tabulated",
     "Track",
     "UncertainParameter",
     "UncertaintyError",
@@ -94,6 +107,7 @@ __all__ = [
     "__version__",
     "build_polytope",
     "check_samples",
+    "circle_trajectory",
     "claims",
     "closed_loop_gamma",
     "closed_loop_poles",
@@ -102,8 +116,8 @@ __all__ = [
     "error_model",
     "export_animation",
     "hinf_norm",
-    "load_design",
     "lmi_violations",
+    "load_design",
     "load_spec",
     "pd_gain",
     "region_violation",
