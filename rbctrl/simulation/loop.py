@@ -79,7 +79,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     aba, rnea = pin.aba, pin.rnea
     m, d = pl.m, pl.d
     hat = ctrl.robot
-    mh, dh = hat.model, ctrl._data
+    mh = hat.model
+    dh = mh.createData()  # RNEA's workspace; rnea overwrites it, so a fresh one is exact
     (k00, k01, k02, k03), (k10, k11, k12, k13) = ctrl.K.tolist()
     fvh0, fvh1 = hat.viscous.tolist()
     fch0, fch1 = hat.coulomb.tolist()
