@@ -26,8 +26,9 @@ import pinocchio as pin
 from rbctrl.core.checks import as_vector
 from rbctrl.errors import InvalidInputError, ModelError
 from rbctrl.model.catalogue import locate_robot
-from rbctrl.model.chain import frame_index, reduce_to_chain
-from rbctrl.model.inertials import LinkParameters, link_parameters
+from rbctrl.model.chain import frame_index
+from rbctrl.model.inertials import LinkParameters
+from rbctrl.model.loader import load_urdf
 from rbctrl.model.perturb import perturbed_copy
 
 __all__ = ["Robot"]
@@ -109,37 +110,16 @@ class Robot:
             UrdfError: The file fails validation (see :mod:`rbctrl.urdf_safety.checks`).
             ModelError: Branching tree without ``tip``, unknown joints, singular M.
         """
-        import hashlib
-
-        from rbctrl.urdf_safety.checks import validate_urdf
-        from rbctrl.urdf_safety.paths import read_untrusted_file
-
-        path = Path(path).expanduser().absolute()
-        report = validate_urdf(path, package_dirs=package_dirs)
-        dirs = list(report.package_dirs) or [path.parent]
-        # Pinocchio parses exactly the bytes that were validated (no swap in between).
-        raw = read_untrusted_file(path)
-        if hashlib.sha256(raw).hexdigest() != report.sha256:
-            raise ModelError(f"{path} changed while it was being loaded", value=str(path))
-        full = pin.buildModelFromXML(raw.decode("utf-8"))
-        model, tip_name = reduce_to_chain(full, locked_joints=locked_joints, tip=tip)
-        links = link_parameters(model, raw)
-
-        def load_visuals(reduced=model, full=full):
-            geom = pin.buildGeomFromUrdf(
-                full, str(path), pin.GeometryType.VISUAL, package_dirs=[str(d) for d in dirs]
-            )
-            return _reduce_geometry(full, geom, reduced)
-
+        src = load_urdf(path, package_dirs=package_dirs, locked_joints=locked_joints, tip=tip)
         robot = cls(
-            model,
-            name=name or report.name,
-            urdf_path=path,
-            package_dirs=dirs,
-            tip=tip_name,
-            links=links,
-            visual_loader=load_visuals,
-            mesh_files=report.mesh_files,
+            src.model,
+            name=name or src.name,
+            urdf_path=src.path,
+            package_dirs=src.package_dirs,
+            tip=src.tip,
+            links=src.links,
+            visual_loader=src.visual_loader,
+            mesh_files=src.mesh_files,
         )
         robot._check_mass_matrix()
         return robot
@@ -345,12 +325,3 @@ class Robot:
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, nv={self.nv}, joints={list(self.joint_names)})"
-
-
-def _reduce_geometry(full: pin.Model, geom: pin.GeometryModel, reduced: pin.Model):
-    """Re-attach visual geometry of the full model to the reduced model's frames."""
-    if full.nq == reduced.nq and full.njoints == reduced.njoints:
-        return geom
-    locked = [j for j in range(1, full.njoints) if not reduced.existJointName(full.names[j])]
-    _, rgeom = pin.buildReducedModel(full, geom, locked, pin.neutral(full))
-    return rgeom
