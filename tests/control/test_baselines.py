@@ -47,3 +47,20 @@ def test_closed_loop_gamma_is_max_over_vertices():
     # the φ = 3 vertex is exactly 3× the φ = 1 vertex
     one = hinf_norm(vs[0].A - vs[0].B @ K, vs[0].B1, C, np.zeros((2, 1)))
     assert g == pytest.approx(3 * one)
+
+
+def test_baseline_gains_match_their_parts():
+    """baseline_gains holds PD (and for n = 2 only, the paper's K), γ from closed_loop_gamma."""
+    from bench_lmi import rr_box_vertices, synthetic_vertices
+
+    from rbctrl.control.baselines import baseline_gains
+    from rbctrl.synthesis.weights import DEFAULT_WEIGHTS
+
+    vs = rr_box_vertices()
+    out = baseline_gains(2, vs, DEFAULT_WEIGHTS)
+    assert set(out) == {"pd", "paper"}
+    assert np.array_equal(out["pd"]["K"], pd_gain(2))
+    assert np.array_equal(out["paper"]["K"], np.array(PAPER_K))
+    for entry in out.values():
+        assert entry["gamma"] == closed_loop_gamma(entry["K"], vs, DEFAULT_WEIGHTS)
+    assert set(baseline_gains(3, synthetic_vertices(3, 2, seed=0), DEFAULT_WEIGHTS)) == {"pd"}

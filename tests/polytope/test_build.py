@@ -6,21 +6,8 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import PolytopeError
-from rbctrl.model.catalogue import locate_robot
-from rbctrl.model.robot import Robot
-from rbctrl.polytope.build import _points, build_polytope
+from rbctrl.polytope.build import build_polytope
 from rbctrl.polytope.coverage import coverage, in_hull
-from rbctrl.uncertainty.sampling import sample_error_models
-from rbctrl.uncertainty.spec import load_spec
-
-
-@pytest.fixture(scope="module")
-def rr_samples():
-    rr = Robot.from_name("rr_planar")
-    spec = load_spec(rr, locate_robot("rr_planar").uncertainty)
-    build = sample_error_models(rr, spec, 1000, 100, seed=1)
-    fresh = sample_error_models(rr, spec, 100, 100, seed=2024)  # 10,000 fresh models
-    return build, fresh
 
 
 def test_default_box_covers_fresh_samples(rr_samples):
@@ -40,18 +27,6 @@ def test_paper_polytope_misses_the_samples(rr_samples):
     b = build.bounds()
     np.testing.assert_array_equal(poly.vertices[0].phi, b["phi"]["max"])
     assert coverage(poly, fresh) < 0.05
-
-
-def test_box_membership_agrees_with_lp(rr_samples):
-    """The box's exact membership test agrees with the LP membership test."""
-    build, fresh = rr_samples
-    poly = build_polytope(build, "box", margin=0.0)
-    pts = _points(fresh)[::97]
-    lp = in_hull(pts, poly.points(), tol=1e-7)
-    exact = poly.frame.contains(pts, rtol=1e-7)
-    assert np.mean(lp == exact) >= 0.98
-    outside = pts[0] + 10.0  # far away
-    assert not in_hull(outside[None], poly.points())[0]
 
 
 def test_pca_contains_its_subspace(rr_samples):

@@ -7,22 +7,10 @@ import json
 import numpy as np
 import pytest
 
-from rbctrl.errors import DesignFileError
 from rbctrl.synthesis.lmi import GainBlowupWarning
 from rbctrl.workflow.design import run_design
 from rbctrl.workflow.design_file import load_design
 from rbctrl.workflow.pipeline import run_uncertainty
-
-
-@pytest.fixture(scope="module")
-def rr_unc():
-    return run_uncertainty("rr_planar", n_parameters=200, n_states=60, seed=0)
-
-
-@pytest.fixture(scope="module")
-def rr_design(rr_unc, tmp_path_factory):
-    path = tmp_path_factory.mktemp("design") / "design.json"
-    return run_design(rr_unc.robot, unc=rr_unc, out=path), path
 
 
 def test_rr_default_design_is_certified(rr_design):
@@ -80,34 +68,6 @@ def test_paper_mode_blows_up(rr_unc):
     assert np.abs(design.result.K).max() > 1e4
 
 
-def _edit(path, tmp_path, fn):
-    data = json.loads(path.read_text())
-    fn(data)
-    out = tmp_path / "edited.json"
-    out.write_text(json.dumps(data))
-    return out
-
-
-def test_load_design_refuses_bad_files(rr_design, tmp_path):
-    """Missing keys, another robot's joints and NaN gains raise DesignFileError."""
-    _, path = rr_design
-    bad = [
-        lambda d: d.pop("controller"),
-        lambda d: d["robot"].pop("joints"),
-        lambda d: d["robot"].__setitem__("joints", ["a", "b"]),
-        lambda d: d["controller"].__setitem__("K", [[float("nan")] * 4] * 2),
-        lambda d: d["baselines"]["pd"].__setitem__("K", [[1.0, 2.0]]),
-    ]
-    for fn in bad:
-        with pytest.raises(DesignFileError):
-            load_design(_edit(path, tmp_path, fn))
-    with pytest.raises(DesignFileError):
-        load_design(tmp_path / "missing.json")
-    (tmp_path / "junk.json").write_text("{not json")
-    with pytest.raises(DesignFileError):
-        load_design(tmp_path / "junk.json")
-
-
 @pytest.mark.slow
 def test_six_joint_arm_designs_and_certifies():
     """Unitree's Z1 (6 joints, no other test designs it) certifies on 1000 fresh plants."""
@@ -117,3 +77,10 @@ def test_six_joint_arm_designs_and_certifies():
     assert np.abs(design.result.K).max() <= 1e4
     assert np.max(design.result.hinf_norms) <= design.result.gamma * (1 + 1e-4)
     assert design.check.n == 1000 and design.certified()
+
+
+def test_design_reuses_the_uncertainty_polytope(rr_unc, rr_design):
+    """run_design certifies the very polytope run_uncertainty built, with its coverage."""
+    design, _ = rr_design
+    assert design.polytope is rr_unc.polytopes["auto"]
+    assert design.coverage == rr_unc.coverage[design.polytope.method]

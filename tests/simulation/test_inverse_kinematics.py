@@ -1,0 +1,43 @@
+"""Tests of rbctrl.simulation.inverse_kinematics: the workspace circle in joint space."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
+from rbctrl.simulation.trajectories import Circle
+
+
+def _fd_consistent(t, q, qd, qdd, tol):
+    h = t[1] - t[0]
+    assert np.max(np.abs((q[2:] - q[:-2]) / (2 * h) - qd[1:-1])) < tol
+    assert np.max(np.abs((qd[2:] - qd[:-2]) / (2 * h) - qdd[1:-1])) < tol
+
+
+def test_rr_closed_form_circle_matches_forward_kinematics(rr):
+    """The RR closed-form IK puts the tip on the circle to 1e-9 m with consistent rates."""
+    arm = planar_rr(rr)
+    assert arm is not None and arm.l1 == pytest.approx(0.25) and arm.l2 == pytest.approx(0.25)
+    circle = Circle(arm.origin + 0.3 * arm.axis1, arm.axis1, arm.axis2, 0.1, 2.0)
+    tr = circle_trajectory(rr, circle)
+    t = np.linspace(0, 2.0, 2001)
+    q, qd, qdd = tr.sample(t)
+    p = circle.kinematics(t)[0]
+    err = max(np.linalg.norm(rr.frame_position(a) - b) for a, b in zip(q, p))
+    assert err < 1e-9
+    _fd_consistent(t, q, qd, qdd, 1e-4)
+
+
+def test_clik_circle_on_ur5(ur5):
+    """CLIK puts the UR5 tip on the circle to 1e-6 m with θ̇ᵈ, θ̈ᵈ consistent by differences."""
+    assert planar_rr(ur5) is None
+    q0 = np.array([0.0, -1.2, 1.5, -1.9, -1.57, 0.0])
+    p0 = ur5.frame_position(q0)
+    circle = Circle(p0 - [0, 0.1, 0], [0, 1, 0], [0, 0, 1], 0.1, 2.0)
+    t = np.linspace(0, 0.5, 501)
+    tr = circle_trajectory(ur5, circle, t_grid=t, q0=q0)
+    q, qd, qdd = tr.sample(t)
+    p = circle.kinematics(t)[0]
+    assert max(np.linalg.norm(ur5.frame_position(a) - b) for a, b in zip(q, p)) < 1e-6
+    _fd_consistent(t, q, qd, qdd, 1e-5)
