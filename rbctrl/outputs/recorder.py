@@ -5,9 +5,9 @@
 :class:`RecorderWindow` is such a window: it keeps the latest scene state the way
 meshcat's own server keeps its scene tree (``set_object`` / ``set_transform`` /
 ``set_property`` per path, ``delete`` of sub-trees, one ``set_animation``), but it opens no
-socket and starts no process. :meth:`RecorderWindow.to_html` then writes a standalone page:
-meshcat's bundled viewer script inlined, and the recorded commands embedded as base64 of
-their msgpack encoding, replayed synchronously when the page loads.
+socket and starts no process. :meth:`RecorderWindow.to_html` then writes a standalone page
+(:mod:`rbctrl.outputs.page`): meshcat's bundled viewer script inlined, and the recorded
+commands embedded as base64 of their msgpack encoding, replayed synchronously on load.
 
 Two size savings over meshcat's own static export:
 
@@ -17,19 +17,14 @@ Two size savings over meshcat's own static export:
 * floats are packed in single precision, and animation key-frames are packed as flat
   ``Float32Array`` ``times``/``values`` arrays (three.js ``KeyframeTrack.parse`` accepts
   both forms) instead of one ``{time, value}`` map per key.
-
-The page carries a Content-Security-Policy that forbids every network request, and an
-error hook that shows (and exposes in the DOM as ``#rbctrl-errors``) any script error.
 """
 
 from __future__ import annotations
 
 import base64
 import hashlib
-import html
 import json
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import meshcat
@@ -37,8 +32,9 @@ import numpy as np
 import umsgpack
 
 from rbctrl.errors import ExportError
+from rbctrl.outputs.page import replay_page
 
-__all__ = ["RecorderWindow", "viewer_script"]
+__all__ = ["RecorderWindow"]
 
 _BLOB_MIN_LEN = 1024
 _BLOB_MARK = "rbctrl-blob:"
@@ -49,24 +45,6 @@ _EXT_TYPES = {
     0x16: "Uint32Array",
     0x17: "Float32Array",
 }
-_CSP = (
-    "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
-    "img-src data: blob:; worker-src blob:; connect-src 'none'"
-)
-
-
-def viewer_script() -> str:
-    """Return meshcat's bundled viewer script (``meshcat/viewer/dist/main.min.js``)."""
-    js_path = Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js"
-    try:
-        js = js_path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ExportError(
-            f"meshcat viewer script not found at {js_path}", value=str(js_path)
-        ) from exc
-    if "</script" in js.lower():
-        raise ExportError("meshcat viewer script cannot be inlined: contains '</script'")
-    return js
 
 
 @dataclass
@@ -197,13 +175,7 @@ class RecorderWindow:
             },
         }
         scene_json = json.dumps(scene, separators=(",", ":")).replace("</", "<\\/")
-        return _PAGE.format(
-            title=html.escape(title),
-            csp=_CSP,
-            viewer=viewer_script(),
-            scene=scene_json,
-            mark=json.dumps(_BLOB_MARK),
-        )
+        return replay_page(title, scene_json, _BLOB_MARK)
 
     # The rest of meshcat's window interface, for a Visualizer bound to this window.
     def get_scene(self) -> str:
@@ -221,94 +193,3 @@ class RecorderWindow:
 
     def get_image(self) -> Any:
         raise ExportError("a RecorderWindow cannot capture images; it renders nothing")
-
-
-_PAGE = """<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta http-equiv="Content-Security-Policy" content="{csp}">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>{title}</title>
-<style>
-body {{ margin: 0; font-family: sans-serif; }}
-#meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
-#rbctrl-title {{ position: fixed; left: 8px; top: 6px; color: #333; font-size: 14px;
-  pointer-events: none; }}
-#rbctrl-errors {{ position: fixed; left: 8px; bottom: 6px; color: #b00; display: none;
-  background: #fff; white-space: pre-wrap; }}
-</style>
-<script>
-window.rbctrlErrors = [];
-window.rbctrlReport = function (msg) {{
-  window.rbctrlErrors.push(String(msg));
-  var box = document.getElementById("rbctrl-errors");
-  if (box) {{ box.textContent = window.rbctrlErrors.join("\\n"); box.style.display = "block"; }}
-}};
-window.addEventListener("error", function (ev) {{ window.rbctrlReport(ev.message); }});
-document.addEventListener("securitypolicyviolation", function (ev) {{
-  window.rbctrlReport("blocked by the page's offline policy: " + ev.blockedURI);
-}});
-(function (original) {{
-  console.error = function () {{
-    window.rbctrlReport(Array.prototype.join.call(arguments, " "));
-    return original.apply(console, arguments);
-  }};
-}})(console.error);
-</script>
-</head>
-<body>
-<div id="meshcat-pane"></div>
-<div id="rbctrl-title">{title}</div>
-<pre id="rbctrl-errors"></pre>
-<script>
-{viewer}
-</script>
-<script id="rbctrl-scene" type="application/json">{scene}</script>
-<script>
-(function () {{
-  "use strict";
-  var MARK = {mark};
-  var scene = JSON.parse(document.getElementById("rbctrl-scene").textContent);
-  var cache = {{}};
-  function bytes(b64) {{
-    var s = atob(b64), a = new Uint8Array(s.length);
-    for (var i = 0; i < s.length; i++) a[i] = s.charCodeAt(i);
-    return a;
-  }}
-  function blob(key) {{
-    if (!(key in cache)) {{
-      var e = scene.blobs[key], raw = bytes(e[1]);
-      cache[key] = e[0] === "text" ? new TextDecoder().decode(raw) : new window[e[0]](raw.buffer);
-    }}
-    return cache[key];
-  }}
-  function resolve(x) {{
-    if (typeof x === "string") {{
-      var key = x.slice(MARK.length);
-      return x.lastIndexOf(MARK, 0) === 0 && scene.blobs.hasOwnProperty(key) ? blob(key) : x;
-    }}
-    if (x !== null && typeof x === "object" && !ArrayBuffer.isView(x)) {{
-      for (var k in x) if (Object.prototype.hasOwnProperty.call(x, k)) x[k] = resolve(x[k]);
-    }}
-    return x;
-  }}
-  var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
-  var handle = viewer.handle_command.bind(viewer);
-  viewer.handle_command = function (cmd) {{
-    if (cmd.type === "set_object") resolve(cmd.object);
-    handle(cmd);
-  }};
-  scene.commands.forEach(function (c) {{ viewer.handle_command_bytearray(bytes(c)); }});
-  window.rbctrlViewer = viewer;
-  var box = document.getElementById("rbctrl-errors");
-  if (window.rbctrlErrors.length) {{
-    box.textContent = window.rbctrlErrors.join("\\n");
-    box.style.display = "block";
-  }}
-  document.body.setAttribute("data-rbctrl-commands", String(scene.commands.length));
-}})();
-</script>
-</body>
-</html>
-"""
