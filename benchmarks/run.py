@@ -22,9 +22,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from rbctrl.model import Robot  # noqa: E402
-from rbctrl.pipeline import load_robot_and_spec  # noqa: E402
-from rbctrl.sampling import sample_error_models, sample_error_models_naive  # noqa: E402
+from rbctrl.model.robot import Robot  # noqa: E402
+from rbctrl.uncertainty._reference import sample_error_models_naive  # noqa: E402
+from rbctrl.uncertainty.sampling import sample_error_models  # noqa: E402
+from rbctrl.workflow.pipeline import load_robot_and_spec  # noqa: E402
 
 
 def _best(fn, repeat: int) -> float:
@@ -58,8 +59,8 @@ def campaign_scaling(quick: bool) -> dict:
     """Monte Carlo plants per second on 2 worker processes against 1, same plants."""
     from concurrent.futures import ProcessPoolExecutor
 
-    from rbctrl.baselines import PAPER_K, pd_gain
-    from rbctrl.experiments import run_monte_carlo
+    from rbctrl.control.baselines import PAPER_K, pd_gain
+    from rbctrl.experiments.scenarios import run_monte_carlo
 
     robot = Robot.from_name("rr_planar")
     gains = {"hinf": PAPER_K, "pd": pd_gain(2)}
@@ -86,13 +87,13 @@ def optional_rows(quick: bool) -> list[dict]:
     """Rows of later layers (synthesis, simulation), when those are installed."""
     rows = []
     try:
-        from rbctrl.synthesis import benchmark_rows as lmi_rows
+        from bench_lmi import benchmark_rows as lmi_rows
     except ImportError:
         lmi_rows = None
     if lmi_rows is not None:
         rows += lmi_rows(quick=quick)
     try:
-        from rbctrl.simulation import benchmark_simulation
+        from bench_simulation import benchmark_simulation
     except ImportError:
         benchmark_simulation = None
     if benchmark_simulation is not None:
@@ -111,8 +112,10 @@ def optional_rows(quick: bool) -> list[dict]:
 
 
 _LMI_PROBE = """
-import json, sys, time
-from rbctrl.synthesis import synthesize, synthetic_vertices
+import json, sys
+sys.path.insert(0, sys.argv[2])
+from bench_lmi import synthetic_vertices
+from rbctrl.synthesis.lmi import synthesize
 vs = synthetic_vertices(7, 16, 0)
 best = min(synthesize(vs).solve_time for _ in range(int(sys.argv[1])))
 print(json.dumps(best))
@@ -123,7 +126,9 @@ def lmi_blas_threads(quick: bool) -> list[dict]:
     """n = 7, 16 vertices: the default solve (the solver pins BLAS to one thread itself)
     against the same solve in a process started with ``OPENBLAS_NUM_THREADS=1``, and
     against the same solve with the pin lifted (BLAS threads as the process starts them)."""
-    from rbctrl.synthesis import synthesize, synthetic_vertices
+    from bench_lmi import synthetic_vertices
+
+    from rbctrl.synthesis.lmi import synthesize
 
     vs = synthetic_vertices(7, 16, 0)
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
@@ -132,7 +137,7 @@ def lmi_blas_threads(quick: bool) -> list[dict]:
         pinned = min(pinned, synthesize(vs).solve_time)
         unpinned = min(unpinned, synthesize.__wrapped__(vs).solve_time)
         out = subprocess.run(
-            [sys.executable, "-c", _LMI_PROBE, "1"],
+            [sys.executable, "-c", _LMI_PROBE, "1", str(Path(__file__).resolve().parent)],
             env=env,
             check=True,
             capture_output=True,
@@ -159,7 +164,7 @@ def lmi_blas_threads(quick: bool) -> list[dict]:
 
 def demo_numbers(quick: bool) -> dict:
     """Run ``rbctrl demo`` on the paper's arm into a temporary folder; headline numbers."""
-    from rbctrl.demo import run_demo
+    from rbctrl.workflow.demo import run_demo
 
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -178,9 +183,9 @@ def departures() -> dict:
 
     import numpy as np
 
-    from rbctrl.pipeline import run_uncertainty
-    from rbctrl.polytope import build_polytope
-    from rbctrl.synthesis import synthesize
+    from rbctrl.polytope.build import build_polytope
+    from rbctrl.synthesis.lmi import synthesize
+    from rbctrl.workflow.pipeline import run_uncertainty
 
     unc = run_uncertainty("rr_planar", n_parameters=1000, n_states=100, seed=0)
     paper = build_polytope(unc.samples, "paper")

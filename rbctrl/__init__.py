@@ -1,23 +1,21 @@
 """rbctrl: certified robust H∞ computed-torque control of serial arms, from a URDF.
 
-The pipeline, one module per step::
+The pipeline, one sub-package per step (each imports only from those to its left)::
 
-    URDF ─► model ─► uncertainty ─► sampling ─► polytope ─► synthesis ─► controller
-         ─► simulation ─► plots / animation / report
+    urdf_safety ─► model ─► uncertainty ─► polytope ─► synthesis ─► control
+         ─► simulation ─► experiments ─► outputs ─► workflow ─► cli
+
+with ``errors``, ``_version`` and ``core`` (io, checks, progress) at the ground.
 
 Sign convention, used everywhere: e = θᵈ − θ, x = [e; ė], u = −K x.
 """
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
-
-from .animation import ExportInfo, Track, export_animation, render_html
-from .baselines import PAPER_K, closed_loop_gamma, pd_gain
-from .controller import ComputedTorque, closed_loop_poles
-from .cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
-from .design import Design, LoadedDesign, load_design, run_design
-from .errors import (
+from rbctrl._version import __version__
+from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
+from rbctrl.control.controller import ComputedTorque, closed_loop_poles
+from rbctrl.errors import (
     DesignFileError,
     DivergenceError,
     ExportError,
@@ -33,37 +31,58 @@ from .errors import (
     UnsafePathError,
     UrdfError,
 )
-from .experiments import claims, run_circle, run_disturbance, run_monte_carlo, run_step
-from .model import Robot
-from .pipeline import UncertaintyResult, run_uncertainty
-from .polytope import Polytope, Vertex, build_polytope, coverage, error_model
-from .regions import PoleRegion, region_violation
-from .runner import run_animate, run_simulate
-from .sampling import ErrorModelSamples, sample_error_models
-from .simulation import SensorNoise, SimulationResult, StepDisturbance, simulate
-from .synthesis import GainBlowupWarning, SynthesisResult, Weights, synthesize
-from .uncertainty import UncertainParameter, UncertaintySpec, default_spec, load_spec
-from .urdf_checks import UrdfReport, validate_urdf
-from .verification import SampleCheck, check_samples, hinf_norm
+from rbctrl.experiments.metrics import Metrics
+from rbctrl.experiments.scenarios import (
+    ExperimentResult,
+    claims,
+    run_circle,
+    run_disturbance,
+    run_monte_carlo,
+    run_step,
+)
+from rbctrl.model.robot import Robot
+from rbctrl.outputs.animation import ExportInfo, Track, export_animation, render_html
+from rbctrl.polytope.build import Polytope, Vertex, build_polytope, error_model
+from rbctrl.polytope.coverage import coverage
+from rbctrl.simulation.inverse_kinematics import circle_trajectory
+from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
+from rbctrl.simulation.trajectories import Circle, Hold, JointStep, Quintic, Tabulated
+from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
+from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
+from rbctrl.synthesis.regions import PoleRegion, region_violation
+from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
+from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
+from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
+from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
+from rbctrl.workflow.design import Design, run_design
+from rbctrl.workflow.design_file import LoadedDesign, load_design
+from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
+from rbctrl.workflow.runner import run_animate, run_simulate
 
 __all__ = [
-    "PAPER_K",
+    "Circle",
     "ComputedTorque",
     "CutSynthesisResult",
     "Design",
     "DesignFileError",
     "DivergenceError",
     "ErrorModelSamples",
+    "ExperimentResult",
     "ExportError",
     "ExportInfo",
     "GainBlowupWarning",
+    "Hold",
     "InfeasibleError",
     "InvalidInputError",
+    "JointStep",
     "LoadedDesign",
+    "Metrics",
     "ModelError",
+    "PAPER_K",
     "PoleRegion",
     "Polytope",
     "PolytopeError",
+    "Quintic",
     "RbctrlError",
     "Robot",
     "SampleCheck",
@@ -74,6 +93,7 @@ __all__ = [
     "StepDisturbance",
     "SynthesisError",
     "SynthesisResult",
+    "Tabulated",
     "Track",
     "UncertainParameter",
     "UncertaintyError",
@@ -87,6 +107,7 @@ __all__ = [
     "__version__",
     "build_polytope",
     "check_samples",
+    "circle_trajectory",
     "claims",
     "closed_loop_gamma",
     "closed_loop_poles",
@@ -95,8 +116,8 @@ __all__ = [
     "error_model",
     "export_animation",
     "hinf_norm",
-    "load_design",
     "lmi_violations",
+    "load_design",
     "load_spec",
     "pd_gain",
     "region_violation",

@@ -2,13 +2,24 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import pytest
+
+# Tests mirror the sub-packages and run with --import-mode=importlib (two test_checks.py);
+# the helpers beside this file (chromium.py) and the known-answer problems of benchmarks/
+# (bench_lmi, bench_simulation) are importable by name.
+_HERE = Path(__file__).resolve().parent
+for _path in (_HERE, _HERE.parent / "benchmarks"):
+    if str(_path) not in sys.path:
+        sys.path.insert(0, str(_path))
 
 
 @pytest.fixture(scope="session")
 def rr():
     """The bundled two-link arm of the paper (treat as read-only)."""
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
 
     return Robot.from_name("rr_planar")
 
@@ -16,7 +27,7 @@ def rr():
 @pytest.fixture(scope="session")
 def ur5():
     """UR5 from example-robot-data (treat as read-only)."""
-    from rbctrl.model import Robot
+    from rbctrl.model.robot import Robot
 
     return Robot.from_name("ur5")
 

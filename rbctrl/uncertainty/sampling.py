@@ -1,0 +1,279 @@
+"""Latin-Hypercube Monte Carlo of the error-dynamics model (Section 4 of the paper).
+
+For every pair (parameter sample k, state s) the "true" plant M, h (sampled parameters)
+is compared with the identified model M̂, ĥ (means) through Eqs. (12)–(13):
+
+.. math:: η = M^{-1}\\hat M, \\qquad λ = M^{-1}(h - \\hat h), \\qquad φ = M^{-1}.
+
+The dynamic parameters enter linearly, so the joint-torque regressor is evaluated once per
+state and each link's share of M and h is kept; every parameter sample then costs one small
+matrix product plus a batched inverse (closed form for n = 2, batch-vectorised Gauss–Jordan up
+to n = 8). :func:`rbctrl.uncertainty._reference.sample_error_models_naive` is the
+cross-check used by the tests and benchmarks (one perturbed copy per sample, CRBA/RNEA per
+state).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import norm, qmc
+
+from rbctrl.errors import UncertaintyError
+from rbctrl.uncertainty.spec import UncertaintySpec
+
+__all__ = [
+    "ErrorModelSamples",
+    "MAX_SAMPLE_BYTES",
+    "draw_parameters",
+    "draw_states",
+    "link_dynamics",
+    "sample_error_models",
+]
+
+#: Refuse sampling requests whose kept samples would exceed this many bytes.
+MAX_SAMPLE_BYTES = 2 * 1024**3
+
+
+@dataclass(frozen=True)
+class ErrorModelSamples:
+    """η, λ, φ for every (parameter sample, state) pair, P = N·S of them.
+
+    Attributes:
+        eta: η = M⁻¹M̂, shape (P, n, n).
+        lam: λ = M⁻¹(h − ĥ), shape (P, n) [rad/s²].
+        phi: φ = M⁻¹, shape (P, n, n) [1/(kg·m²)].
+        q: Sampled configurations, shape (S, nq).
+        v: Sampled velocities, shape (S, nv) [rad/s].
+        xi: Standard-normal draws of the parameters, shape (N, p).
+        seed: Seed of the draw.
+    """
+
+    eta: np.ndarray
+    lam: np.ndarray
+    phi: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    xi: np.ndarray
+    seed: int
+
+    @property
+    def n_parameter_samples(self) -> int:
+        """N."""
+        return self.xi.shape[0]
+
+    @property
+    def n_state_samples(self) -> int:
+        """S."""
+        return self.q.shape[0]
+
+    def bounds(self) -> dict[str, dict[str, np.ndarray]]:
+        """Element-wise min and max of η, λ, φ (Tables 2–4 of the paper)."""
+        return {
+            key: {"min": arr.min(axis=0), "max": arr.max(axis=0)}
+            for key, arr in (("eta", self.eta), ("lambda", self.lam), ("phi", self.phi))
+        }
+
+    def lambda_ratio(self) -> float:
+        """max |λ_i| over max_i Σ_j |φ_ij| · 1 N·m: is Λ ≪ B1 w (Eq. 14's assumption)?"""
+        return float(np.abs(self.lam).max() / np.abs(self.phi).sum(axis=2).max())
+
+
+def _check_counts(n: int, s: int, nv: int) -> None:
+    for label, count in (("parameter samples N", n), ("state samples S", s)):
+        if int(count) != count or count < 2:
+            raise UncertaintyError(f"{label} must be an integer ≥ 2, got {count}", value=count)
+    need = n * s * (2 * nv * nv + nv) * 8
+    if need > MAX_SAMPLE_BYTES:
+        raise UncertaintyError(
+            f"{n} × {s} samples would keep {need / 1024**3:.1f} GiB of models (limit "
+            f"{MAX_SAMPLE_BYTES / 1024**3:.0f} GiB); use fewer samples or states",
+            value=need,
+        )
+
+
+def draw_parameters(
+    spec: UncertaintySpec, n: int, seed: int, *, truncate: float | None = None
+) -> np.ndarray:
+    """Latin-Hypercube standard-normal draws ξ, shape (n, p) (inverse normal CDF).
+
+    Args:
+        truncate: If given, ξ follows the normal truncated to [−c, c]; c = 1 reads σ as
+            the paper's "maximum percentual standard deviation" (Eq. 15), which reproduces
+            its Table 2.
+    """
+    p = len(spec.parameters)
+    if p == 0:
+        return np.zeros((n, 0))
+    u = qmc.LatinHypercube(d=p, seed=np.random.default_rng([seed, 1])).random(n)
+    if truncate is None:
+        return norm.ppf(u)
+    if not np.isfinite(truncate) or truncate <= 0:
+        raise UncertaintyError(f"truncate must be > 0, got {truncate}", value=truncate)
+    lo, hi = norm.cdf(-truncate), norm.cdf(truncate)
+    return norm.ppf(lo + u * (hi - lo))
+
+
+def draw_states(robot, spec: UncertaintySpec, s: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Latin-Hypercube states in the box: q (s, nq) and v (s, nv)."""
+    nv = robot.nv
+    u = qmc.LatinHypercube(d=2 * nv, seed=np.random.default_rng([seed, 2])).random(s)
+    lo = np.concatenate([spec.q_range[:, 0], spec.v_range[:, 0]])
+    hi = np.concatenate([spec.q_range[:, 1], spec.v_range[:, 1]])
+    x = lo + u * (hi - lo)
+    q0 = robot.neutral()
+    q = np.array([robot.integrate(q0, dq) for dq in x[:, :nv]])
+    return q, x[:, nv:]
+
+
+def _factors(robot, spec: UncertaintySpec, xi: np.ndarray):
+    """Per-sample link mass scales (N, L), viscous (N, nv) and Coulomb (N, nv)."""
+    n = xi.shape[0]
+    links = [lp.link for lp in robot.links]
+    scale = np.ones((n, len(links)))
+    viscous = np.tile(robot.viscous, (n, 1))
+    coulomb = np.tile(robot.coulomb, (n, 1))
+    joint_index = {j: robot.model.idx_vs[robot.model.getJointId(j)] for j in robot.joint_names}
+    for col, par in enumerate(spec.parameters):
+        factor = 1.0 + par.sigma_percent / 100.0 * xi[:, col]
+        if par.kind == "mass":
+            scale[:, links.index(par.target)] *= factor
+        elif par.kind == "damping":
+            viscous[:, joint_index[par.target]] *= factor
+        else:
+            coulomb[:, joint_index[par.target]] *= factor
+    return scale, viscous, coulomb
+
+
+def _draws(robot, spec, n_parameters, n_states, seed, truncate=None):
+    """Checked counts, then ξ, the states and the per-sample factors, and empty outputs."""
+    _check_counts(n_parameters, n_states, robot.nv)
+    xi = draw_parameters(spec, n_parameters, seed, truncate=truncate)
+    q, v = draw_states(robot, spec, n_states, seed)
+    n = robot.nv
+    out = (
+        np.empty((n_states, n_parameters, n, n)),
+        np.empty((n_states, n_parameters, n)),
+        np.empty((n_states, n_parameters, n, n)),
+    )
+    return xi, q, v, _factors(robot, spec, xi), out
+
+
+def _pack(eta, lam, phi, q, v, xi, seed) -> ErrorModelSamples:
+    n = eta.shape[-1]
+    return ErrorModelSamples(
+        eta=eta.reshape(-1, n, n),
+        lam=lam.reshape(-1, n),
+        phi=phi.reshape(-1, n, n),
+        q=q,
+        v=v,
+        xi=xi,
+        seed=seed,
+    )
+
+
+def link_dynamics(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each massive link's share of M(q) and of C(q, q̇)q̇ + g(q).
+
+    Returns:
+        M_l of shape (L, n, n) and h_l of shape (L, n), with Σ_l M_l = M(q) and
+        Σ_l h_l = C q̇ + g. A mass-matrix column is Y(q, 0, e_j)π − Y(q, 0, 0)π.
+    """
+    n = robot.nv
+    zero = np.zeros(n)
+    y0 = robot.regressor(q, zero, zero)
+    yv = robot.regressor(q, v, zero)
+    ya = np.stack([robot.regressor(q, zero, e) - y0 for e in np.eye(n)], axis=2)  # (n, 10B, n)
+    Ml = np.empty((len(robot.links), n, n))
+    hl = np.empty((len(robot.links), n))
+    for i, lp in enumerate(robot.links):
+        blk = slice(10 * (lp.joint - 1), 10 * lp.joint)
+        Ml[i] = np.einsum("ipj,p->ij", ya[:, blk, :], lp.pi)
+        hl[i] = yv[:, blk] @ lp.pi
+    return Ml, hl
+
+
+def _inverse(M: np.ndarray) -> np.ndarray:
+    """Batched inverse of symmetric positive definite matrices, shape (P, n, n).
+
+    Closed form for n = 2; for 3 ≤ n ≤ 8 a Gauss–Jordan elimination vectorised across the
+    batch (structure of arrays; no pivoting is needed for SPD matrices), ≈ 1.5× faster than
+    ``np.linalg.inv``, which pays one LAPACK call per tiny matrix; beyond that LAPACK.
+    """
+    n = M.shape[-1]
+    if n == 2:
+        a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+        det = a * d - b * c
+        out = np.empty_like(M)
+        out[:, 0, 0], out[:, 0, 1] = d / det, -b / det
+        out[:, 1, 0], out[:, 1, 1] = -c / det, a / det
+        return out
+    if n > 8:
+        return np.linalg.inv(M)
+    A = np.ascontiguousarray(np.transpose(M, (1, 2, 0)))  # (n, n, P)
+    X = np.zeros_like(A)
+    for i in range(n):
+        X[i, i] = 1.0
+    for k in range(n):
+        piv = 1.0 / A[k, k]
+        A[k, k:] *= piv
+        X[k] *= piv
+        for i in range(n):
+            if i != k:
+                f = A[i, k].copy()
+                A[i, k + 1 :] -= f * A[k, k + 1 :]
+                X[i] -= f * X[k]
+    return np.ascontiguousarray(np.transpose(X, (2, 0, 1)))
+
+
+def sample_error_models(
+    robot,
+    spec: UncertaintySpec,
+    n_parameters: int = 1000,
+    n_states: int = 100,
+    *,
+    seed: int = 0,
+    truncate: float | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> ErrorModelSamples:
+    """Latin-Hypercube Monte Carlo of η, λ, φ over parameters × states (batched).
+
+    Args:
+        robot: The identified model (means k̂).
+        spec: Uncertain parameters and state box.
+        n_parameters: N parameter samples.
+        n_states: S state samples.
+        seed: Seed of both Latin Hypercubes.
+        truncate: Truncate ξ to [−c, c] (see :func:`draw_parameters`).
+        progress: Called as ``progress(done_states, n_states)``.
+    """
+    xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
+        robot, spec, n_parameters, n_states, seed, truncate
+    )
+    n, N = robot.nv, n_parameters
+    chunk = max(1, min(n_states, 2_000_000 // max(1, N * n * n)))
+    for start in range(0, n_states, chunk):
+        sl = slice(start, min(start + chunk, n_states))
+        shares = [link_dynamics(robot, qs, vs) for qs, vs in zip(q[sl], v[sl])]
+        Ml = np.stack([m for m, _ in shares])  # (s, L, n, n)
+        hl = np.stack([h for _, h in shares])  # (s, L, n)
+        vel, sgn = v[sl], np.sign(v[sl])
+        M_hat = Ml.sum(axis=1)  # (s, n, n)
+        h_hat = hl.sum(axis=1) + robot.viscous * vel + robot.coulomb * sgn  # (s, n)
+        ns = Ml.shape[0]
+        M = np.matmul(scale, Ml.reshape(ns, -1, n * n)).reshape(ns, N, n, n)
+        dh = (
+            np.matmul(scale, hl)
+            + viscous[None] * vel[:, None]
+            + coulomb[None] * sgn[:, None]
+            - h_hat[:, None]
+        )
+        inv = _inverse(M.reshape(-1, n, n)).reshape(M.shape)
+        phi[sl] = inv
+        eta[sl] = np.matmul(inv.reshape(ns, N * n, n), M_hat).reshape(ns, N, n, n)
+        lam[sl] = np.einsum("skij,skj->ski", inv, dh)
+        if progress is not None:
+            progress(sl.stop, n_states)
+    return _pack(eta, lam, phi, q, v, xi, seed)
