@@ -182,7 +182,10 @@ def synthesize(
         mode: "robust" (the defaults above) or "paper": Eq. (35) literally (C = I, D = 0,
             D1 = 0, no region); warns with :class:`GainBlowupWarning` if max|K| > 1e4.
         solver: "auto" (default: "IPM" in robust mode, "CLARABEL" in paper mode, whose
-            program has no finite optimum), "IPM" (:mod:`rbctrl._ipm`), "CLARABEL" or "SCS".
+            program has no finite optimum), "IPM" (:mod:`rbctrl._ipm`), "CLARABEL", "SCS",
+            or "cvxpy" / "cvxpy:NAME": the open model of :mod:`rbctrl.lmi_cvxpy` solved by
+            cvxpy with solver NAME (default Clarabel), ``solver_options`` going to
+            ``Problem.solve``; no fallback after it.
         solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``).
         k_bound: Optional bound κ on the spectral norm ‖K‖₂ (conservative: via W̃ ⪰ tI and
             ‖Z̃‖₂ ≤ κt).
@@ -222,6 +225,17 @@ def synthesize(
         return _solve(problem, "all", solver, solver_options, fallback, attempts)
 
 
+def _backend(p: _Problem, region_vertices: str, prog, c, name: str, opts) -> _sdp.SdpSolution:
+    """One solver attempt: ``_sdp.solve``, or for "cvxpy[:SOLVER]" the open model of
+    :mod:`rbctrl.lmi_cvxpy` solved by cvxpy (default solver Clarabel), mapped onto ``prog``."""
+    if name.lower() == "cvxpy" or name.lower().startswith("cvxpy:"):
+        from rbctrl import lmi_cvxpy
+
+        cvx_name = name.partition(":")[2] or lmi_cvxpy.DEFAULT_CVXPY_SOLVER
+        return lmi_cvxpy.solve_as_sdp(p, region_vertices, REGION_MARGIN, prog, cvx_name, opts)
+    return _sdp.solve(prog, c, name, opts)
+
+
 class _RegionMissed(Exception):
     """A "nominal" design has a vertex pole outside the region by more than REGION_RTOL."""
 
@@ -244,7 +258,7 @@ def _solve(
     name, opts, last_err = solver, options, None
     while name is not None:
         try:
-            sol = _sdp.solve(prog, c, name, opts)
+            sol = _backend(p, region_vertices, prog, c, name, opts)
         except ValueError as exc:
             raise InvalidInputError(str(exc), value=name) from exc
         except Exception as exc:  # a back-end crash
