@@ -124,7 +124,7 @@ def run_campaign(
     executor: Executor | None = None,
     max_workers: int | None = None,
     chunksize: int = 1,
-    progress: bool = True,
+    progress: bool | None = None,
     label: str = "campaign",
 ) -> list:
     """Apply the module-level function ``task`` to every job; results in job order.
@@ -136,13 +136,14 @@ def run_campaign(
             ``client.get_executor()``). Default: a process pool on ``max_workers`` cores
             (all local cores), created and shut down here.
         chunksize: Jobs per submitted task (amortises scheduling of short jobs).
-        progress: Print a progress line on stderr.
+        progress: Show a progress bar on stderr (``None``: only on a terminal; see
+            :func:`rbctrl.progress.progress_enabled`).
     """
     jobs = list(jobs)
     if int(chunksize) != chunksize or chunksize < 1:
         raise InvalidInputError(f"chunksize must be a positive integer, got {chunksize!r}")
     chunks = [jobs[i : i + chunksize] for i in range(0, len(jobs), int(chunksize))]
-    bar, done = Progress(label, enabled=progress), 0
+    bar, done = Progress(label, enabled=progress, unit="job"), 0
     own = executor is None
     if own:
         executor = ProcessPoolExecutor(max_workers=max_workers or os.cpu_count() or 1)

@@ -35,6 +35,7 @@ import numpy as np
 
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope import Vertex, error_model
+from rbctrl.progress import Progress
 from rbctrl.synthesis import synthesize
 from rbctrl.synthesis_result import SynthesisResult
 from rbctrl.weights import DEFAULT_WEIGHTS
@@ -126,6 +127,7 @@ def synthesize_with_cuts(
     max_rounds: int = 6,
     cuts_per_round: int = 4,
     tol: float = CUT_TOL,
+    progress: bool | None = None,
     **synthesize_kwargs,
 ) -> CutSynthesisResult:
     """Synthesise on the vertices, then add violating samples as vertices and re-solve.
@@ -136,6 +138,7 @@ def synthesize_with_cuts(
         max_rounds: Re-solves at most (0: check only).
         cuts_per_round: Samples added per round, the most violated first.
         tol: A sample satisfies the LMI when its relative violation is ≤ tol.
+        progress: A bar over the rounds on stderr (``None``: only on a terminal).
         **synthesize_kwargs: Passed to :func:`rbctrl.synthesis.synthesize` (region,
             weights, mode, solver, k_bound, region_vertices, ...).
 
@@ -160,6 +163,7 @@ def synthesize_with_cuts(
     added: list[int] = []
     history = []
     rounds = 0
+    bar = Progress("cutting-plane rounds", enabled=progress, unit="round")
     while True:
         ts = time.perf_counter()
         res = synthesize(vs, **synthesize_kwargs)
@@ -168,6 +172,7 @@ def synthesize_with_cuts(
         frac = 1.0 - len(bad) / max(1, len(viol))
         history.append((len(vs), res.gamma, frac, time.perf_counter() - ts))
         fresh = np.setdiff1d(bad, np.array(added, dtype=int))  # a vertex already: round-off
+        bar(rounds + 1, max_rounds + 1, gamma=f"{res.gamma:.4g}", inside=f"{frac:.3f}")
         if len(fresh) == 0 or rounds >= max_rounds:
             break
         pick = fresh[np.argsort(viol[fresh])[::-1][:cuts_per_round]]
@@ -175,6 +180,7 @@ def synthesize_with_cuts(
         cuts.append(tuple(int(i) for i in pick))
         vs += [error_model(eta[i], 0.5 * (phi[i] + phi[i].T)) for i in pick]
         rounds += 1
+    bar.close()
     base = {f.name: getattr(res, f.name) for f in fields(SynthesisResult)}
     return CutSynthesisResult(
         **base,

@@ -82,7 +82,7 @@ def run_monte_carlo(
     executor=None,
     max_workers=None,
     chunksize=1,
-    progress=False,
+    progress=None,
     saturate=False,
     friction="stick_slip",
 ) -> MonteCarloResult:

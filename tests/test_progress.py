@@ -1,21 +1,45 @@
-"""Tests of rbctrl.progress: the stderr progress bar."""
+"""Tests of rbctrl.progress: tqdm bars, silent off a terminal unless asked."""
 
 from __future__ import annotations
 
 import io
 
-from rbctrl.progress import Progress
+from rbctrl.progress import Progress, progress_enabled
 
 
-def test_bar_ends_with_a_newline_and_can_be_silenced():
-    """The bar prints done/total and a final newline; a disabled bar prints nothing."""
+class _Tty(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_bar_counts_to_the_total_and_can_be_silenced():
+    """An enabled bar prints its label and done/total and ends its line; a disabled one
+    prints nothing."""
     out = io.StringIO()
-    bar = Progress("work", stream=out)
+    bar = Progress("work", enabled=True, stream=out)
     for k in range(1, 6):
         bar(k, 5)
-    last = out.getvalue().split("\r")[-1]
-    assert "5/5" in last and "#" * 30 in last
-    assert out.getvalue().endswith("\n") and "work" in out.getvalue()
+    assert "work" in out.getvalue() and "5/5" in out.getvalue()
+    assert out.getvalue().endswith("\n")
     quiet = io.StringIO()
     Progress("work", enabled=False, stream=quiet)(5, 5)
     assert quiet.getvalue() == ""
+
+
+def test_default_follows_the_terminal():
+    """``None`` shows a bar on a terminal and nothing on a plain stream; True/False win."""
+    assert progress_enabled(None, _Tty()) and not progress_enabled(None, io.StringIO())
+    assert progress_enabled(True, io.StringIO()) and not progress_enabled(False, _Tty())
+    pipe = io.StringIO()
+    Progress("work", stream=pipe)(3, 3)
+    assert pipe.getvalue() == ""
+    tty = _Tty()
+    Progress("work", stream=tty)(3, 3)
+    assert "3/3" in tty.getvalue()
+
+
+def test_postfix_values_are_shown():
+    """Keyword values given with a step appear on the bar."""
+    out = io.StringIO()
+    Progress("rounds", enabled=True, stream=out)(1, 1, gamma="5.37")
+    assert "gamma=5.37" in out.getvalue()
