@@ -26,10 +26,10 @@ from rbctrl.errors import InvalidInputError
 from rbctrl.io import write_atomic, write_json
 from rbctrl.progress import Progress
 from rbctrl.sampling import _factors, draw_parameters
-from rbctrl.uncertainty import UncertaintySpec, valid_parameter_names
+from rbctrl.uncertainty import UncertainParameter, UncertaintySpec, valid_parameter_names
 from rbctrl.urdf_model import parse_urdf_model, urdf_model_bytes
 
-__all__ = ["ExportedPlants", "export_plants", "plant_values"]
+__all__ = ["ExportedPlants", "design_spec", "export_design_plants", "export_plants", "plant_values"]
 
 
 @dataclass(frozen=True)
@@ -166,4 +166,69 @@ def export_plants(
         urdfs=tuple(paths),
         manifest=write_json(out / "manifest.json", manifest),
         values=tuple(v for _, v in plants),
+    )
+
+
+def design_spec(data: Mapping) -> UncertaintySpec:
+    """The uncertainty specification recorded in a design.json document."""
+    from rbctrl.errors import DesignFileError
+
+    unc = data.get("uncertainty")
+    try:
+        params = tuple(
+            UncertainParameter(str(p["name"]), float(p["mean"]), float(p["sigma_percent"]))
+            for p in unc["parameters"]
+        )
+        q = np.asarray(unc["state_ranges"]["q"], dtype=float)
+        v = np.asarray(unc["state_ranges"]["v"], dtype=float)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise DesignFileError(
+            f"design lacks a readable uncertainty block ({exc!r})", value="uncertainty"
+        ) from exc
+    return UncertaintySpec(params, q, v)
+
+
+def export_design_plants(
+    design_path: str | os.PathLike[str],
+    n: int,
+    out_dir: str | os.PathLike[str],
+    *,
+    seed: int | None = None,
+    progress: bool | None = None,
+) -> ExportedPlants:
+    """:func:`export_plants` for the robot and uncertainty of a design.json (``rbctrl plants``).
+
+    Args:
+        design_path: A design file (:func:`rbctrl.design.load_design`).
+        n: Number of plants. seed: Seed of the draw (default: the design's sampling seed).
+        out_dir: Output folder. progress: Progress bar (``None``: only on a terminal).
+
+    The worst-case plant is written when the design records one as ``worst_plant``
+    (parameter name → value); the manifest names the design file, its γ and solver.
+
+    Raises:
+        DesignFileError: The design cannot be read or lacks its uncertainty block.
+    """
+    from rbctrl.design import load_design
+
+    loaded = load_design(design_path)
+    data = loaded.data
+    spec = design_spec(data)
+    if seed is None:
+        seed = int(data["uncertainty"].get("seed", 0))
+    ctrl = data["controller"]
+    design = {
+        "file": Path(design_path).name,
+        "gamma": ctrl.get("gamma"),
+        "solver": ctrl.get("solver"),
+    }
+    return export_plants(
+        loaded.robot,
+        spec,
+        n,
+        seed,
+        out_dir,
+        data.get("worst_plant"),
+        design=design,
+        progress=progress,
     )

@@ -7,7 +7,13 @@ import pytest
 
 from rbctrl.errors import InvalidInputError
 from rbctrl.model import Robot
-from rbctrl.plant_export import _perturbation, export_plants, plant_values
+from rbctrl.plant_export import (
+    _perturbation,
+    design_spec,
+    export_design_plants,
+    export_plants,
+    plant_values,
+)
 from rbctrl.uncertainty import UncertainParameter, UncertaintySpec, default_spec
 
 
@@ -83,3 +89,23 @@ def test_unknown_worst_parameter_is_refused(rr, tmp_path):
     """A worst-case plant naming an unknown parameter is an InvalidInputError."""
     with pytest.raises(InvalidInputError, match="unknown parameter"):
         export_plants(rr, _spec(rr), 1, 0, tmp_path, worst={"nope.mass": 1.0})
+
+
+def test_design_file_plants_match_the_design_spec(rr, tmp_path):
+    """Plants exported from a design.json are those of its uncertainty block and seed, and
+    the manifest names the design."""
+    spec = _spec(rr)
+    doc = {
+        "robot": {"name": rr.name, "urdf": str(rr.urdf_path), "nv": rr.nv,
+                  "joints": list(rr.joint_names), "tip": rr.tip},
+        "controller": {"K": np.zeros((2, 4)).tolist(), "gamma": 1.5, "status": "optimal",
+                       "solver": "IPM"},
+        "baselines": {"pd": {"K": np.zeros((2, 4)).tolist()}},
+        "uncertainty": {**spec.to_dict(), "seed": 7},
+    }  # fmt: skip
+    path = tmp_path / "design.json"
+    path.write_text(json.dumps(doc))
+    out = export_design_plants(path, 3, tmp_path / "plants")
+    assert list(out.values) == plant_values(rr, design_spec(doc), 3, 7)
+    manifest = json.loads(out.manifest.read_text())
+    assert manifest["design"] == {"file": "design.json", "gamma": 1.5, "solver": "IPM"}
