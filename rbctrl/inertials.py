@@ -1,4 +1,4 @@
-"""Per-link dynamic parameters, read from a (validated) URDF.
+"""Per-link dynamic parameters, read from a (validated) URDF through yourdfpy's model.
 
 Pinocchio merges every link fixed to a joint's body into one inertia. Each URDF link still
 contributes its own dynamic-parameter vector to that body, expressed in the joint frame:
@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import defusedxml.ElementTree as ET
 import numpy as np
 import pinocchio as pin
 
@@ -45,30 +44,16 @@ class LinkParameters:
         return float(self.pi[0])
 
 
-def _floats(text: str | None, count: int, default: float = 0.0) -> np.ndarray:
-    if text is None:
-        return np.full(count, default)
-    return np.array([float(x) for x in text.split()], dtype=float)
-
-
 def _inertia_in_link(inertial) -> pin.Inertia:
-    """The ``<inertial>`` element as a Pinocchio inertia in the link frame."""
-    origin = inertial.find("origin")
-    xyz = _floats(origin.get("xyz") if origin is not None else None, 3)
-    rpy = _floats(origin.get("rpy") if origin is not None else None, 3)
-    mass = float(inertial.find("mass").get("value"))
-    el = inertial.find("inertia")
-    get = (lambda k: float(el.get(k, 0.0))) if el is not None else (lambda k: 0.0)
-    inertia_com = np.array(
-        [
-            [get("ixx"), get("ixy"), get("ixz")],
-            [get("ixy"), get("iyy"), get("iyz")],
-            [get("ixz"), get("iyz"), get("izz")],
-        ]
+    """A yourdfpy ``Inertial`` (origin as a homogeneous 4×4 matrix, mass, inertia about the
+    COM in the inertial frame) as a Pinocchio inertia in the link frame."""
+    origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin, dtype=float)
+    rot, xyz = origin[:3, :3], origin[:3, 3]
+    inertia_com = (
+        np.zeros((3, 3)) if inertial.inertia is None else np.asarray(inertial.inertia, float)
     )
-    rot = pin.rpy.rpyToMatrix(*rpy)
     # Inertia about the COM expressed in the link frame: R I Rᵀ.
-    return pin.Inertia(mass, xyz, rot @ inertia_com @ rot.T)
+    return pin.Inertia(float(inertial.mass), xyz, rot @ inertia_com @ rot.T)
 
 
 def link_parameters(model: pin.Model, urdf: Path | bytes) -> tuple[LinkParameters, ...]:
@@ -85,12 +70,15 @@ def link_parameters(model: pin.Model, urdf: Path | bytes) -> tuple[LinkParameter
         ModelError: The sum of the link parameters of a body does not reproduce Pinocchio's
             body inertia (a URDF construct rbctrl does not understand).
     """
-    root = ET.fromstring(urdf) if isinstance(urdf, bytes) else ET.parse(str(urdf)).getroot()
-    inertials = {}
-    for link in root.findall("link"):
-        inertial = link.find("inertial")
-        if inertial is not None and inertial.find("mass") is not None:
-            inertials[link.get("name")] = _inertia_in_link(inertial)
+    from .urdf_model import parse_urdf_model
+    from .urdf_paths import read_untrusted_file
+
+    raw = urdf if isinstance(urdf, bytes) else read_untrusted_file(urdf)
+    inertials = {
+        link.name: _inertia_in_link(link.inertial)
+        for link in parse_urdf_model(raw).robot.links
+        if link.inertial is not None and link.inertial.mass is not None
+    }
     out = []
     total = [np.zeros(10) for _ in range(model.njoints)]
     for frame in model.frames:

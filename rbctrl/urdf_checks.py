@@ -24,6 +24,13 @@ XML and walks the elements; :mod:`rbctrl.urdf_tree` checks joint types and the k
 tree; :mod:`rbctrl.urdf_values` checks every number, including the physical
 realisability of inertias (Wensing, Kim & Slotine (2017)). The result is a
 :class:`~rbctrl.urdf_report.UrdfReport`.
+
+The checks walk the ElementTree of the bytes on purpose, and only after they pass is the
+model read through yourdfpy (:mod:`rbctrl.urdf_model`): yourdfpy (0.0.5x) normalises away
+what the checks must see. It reads numbers with :func:`float` (``"1_0"`` → 10, ``"nan"``
+accepted), takes the first of two ``<mass>`` elements, fills a missing inertia attribute
+with 1.0, keeps ``<dynamics>`` values as unchecked strings and turns origins into matrices
+(``tests/test_urdf_model.py`` pins each of these).
 """
 
 from __future__ import annotations
