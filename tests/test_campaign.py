@@ -64,3 +64,33 @@ def test_monte_carlo_on_dask_equals_serial(rr):
     for name in gains:
         assert np.array_equal(serial.q[name], dask.q[name])
     assert serial.masses == dask.masses
+
+
+def test_dask_executor_by_address_equals_serial(rr):
+    """A campaign sent to a LocalCluster by its scheduler address equals a one-thread run."""
+    distributed = pytest.importorskip("distributed")
+    from rbctrl.dask_executor import dask_executor
+
+    gains = {"hinf": PAPER_K, "pd": pd_gains(2)}
+    kw = dict(n_plants=3, seed=2, duration=0.2, keep_every=5)
+    with ThreadPoolExecutor(1) as ex:
+        serial = run_monte_carlo(rr, gains, executor=ex, **kw)
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None
+    ) as cluster:
+        with dask_executor(cluster.scheduler_address) as ex:
+            dask = run_monte_carlo(rr, gains, executor=ex, **kw)
+    for name in gains:
+        assert np.array_equal(serial.q[name], dask.q[name])
+    assert serial.masses == dask.masses
+
+
+def test_dask_executor_refuses_an_unreachable_address():
+    """No scheduler at the address is an InvalidInputError naming it."""
+    pytest.importorskip("distributed")
+    from rbctrl.dask_executor import dask_executor
+    from rbctrl.errors import InvalidInputError
+
+    with pytest.raises(InvalidInputError, match="127.0.0.1:9"):
+        with dask_executor("tcp://127.0.0.1:9", timeout=1.0):
+            pass
