@@ -115,3 +115,23 @@ __all__ = [
     "synthesize_with_cuts",
     "validate_urdf",
 ]
+
+# Exports whose modules import cvxpy or yourdfpy (about 1 s each) load on first use (PEP 562).
+_LAZY = {
+    "LmiModel": "lmi_cvxpy",
+    "build_lmi_model": "lmi_cvxpy",
+    "model_result": "lmi_cvxpy",
+    "ExportedPlants": "plant_export",
+    "export_design_plants": "plant_export",
+    "export_plants": "plant_export",
+    "dask_executor": "dask_cluster",
+}
+__all__ += list(_LAZY)
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -69,7 +69,7 @@ def test_monte_carlo_on_dask_equals_serial(rr):
 def test_dask_executor_by_address_equals_serial(rr):
     """A campaign sent to a LocalCluster by its scheduler address equals a one-thread run."""
     distributed = pytest.importorskip("distributed")
-    from rbctrl.dask_executor import dask_executor
+    from rbctrl.dask_cluster import dask_executor
 
     gains = {"hinf": PAPER_K, "pd": pd_gains(2)}
     kw = dict(n_plants=3, seed=2, duration=0.2, keep_every=5)
@@ -88,7 +88,7 @@ def test_dask_executor_by_address_equals_serial(rr):
 def test_dask_executor_refuses_an_unreachable_address():
     """No scheduler at the address is an InvalidInputError naming it."""
     pytest.importorskip("distributed")
-    from rbctrl.dask_executor import dask_executor
+    from rbctrl.dask_cluster import dask_executor
     from rbctrl.errors import InvalidInputError
 
     with pytest.raises(InvalidInputError, match="127.0.0.1:9"):
