@@ -2,14 +2,14 @@
 
 Every long step takes ``progress: bool | None``: ``True`` shows a bar, ``False`` shows
 none, ``None`` (the default) shows one only when the output stream (stderr) is a terminal,
-so logs, pipes and test runs stay silent unless asked.
+so logs, pipes and test runs stay silent unless asked. In a notebook without ipywidgets,
+tqdm.auto falls back to the text bar; its warning about the missing widget is silenced.
 """
 
 from __future__ import annotations
 
 import sys
-
-from tqdm.auto import tqdm
+import warnings
 
 __all__ = ["Progress", "progress_enabled"]
 
@@ -25,6 +25,14 @@ def progress_enabled(progress: bool | None, stream=None) -> bool:
         return bool(isatty()) if isatty is not None else False
     except ValueError:  # a closed stream
         return False
+
+
+def _tqdm():
+    """``tqdm.auto.tqdm``, imported on first use (the widget class in a notebook kernel)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="IProgress not found")
+        from tqdm.auto import tqdm
+    return tqdm
 
 
 class Progress:
@@ -51,7 +59,7 @@ class Progress:
         if not self.enabled:
             return
         if self._bar is None:
-            self._bar = tqdm(
+            self._bar = _tqdm()(
                 total=total, desc=self.label, file=self.stream, unit=self.unit, leave=True
             )
         bar = self._bar
