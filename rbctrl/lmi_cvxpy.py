@@ -118,25 +118,17 @@ def _model(vertices, region, C, D, k_bound, region_vertices, margin) -> dict:
     for i, v in enumerate(vertices):
         Q = A @ W + W @ A.T - v.B @ Z - Z.T @ v.B.T
         G = (C @ W - D @ Z).T  # W Cᵀ − Zᵀ Dᵀ: z = (C − DK) x
-        F = cp.bmat(
-            [
-                [Q, v.B1, G],
-                [v.B1.T, -mu * np.eye(n), zero],
-                [G.T, zero.T, -np.eye(p)],
-            ]
-        )
+        F = cp.bmat([[Q,      v.B1,             G],
+                     [v.B1.T, -mu * np.eye(n),  zero],
+                     [G.T,    zero.T,           -np.eye(p)]])  # fmt: skip
         cons.append((f"hinf[{i}]", _sym(F) << 0))  # Eq. (35)
     if region is not None:
         for i, B in enumerate(region_Bs(vertices, region_vertices)):
             AW = A @ W - B @ Z  # A_cl W
             for j, (L, M) in enumerate(region.characteristic(margin)):
                 m = L.shape[0]
-                F = cp.bmat(
-                    [
-                        [L[a, b] * W + M[a, b] * AW + M[b, a] * AW.T for b in range(m)]
-                        for a in range(m)
-                    ]
-                )
+                F = cp.bmat([[L[a, b] * W + M[a, b] * AW + M[b, a] * AW.T for b in range(m)]
+                             for a in range(m)])  # fmt: skip
                 cons.append((f"region{j}[{i}]", _sym(F) << 0))  # Chilali & Gahinet, Thm 2.2
     t = None
     if k_bound is not None:
