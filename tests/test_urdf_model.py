@@ -1,10 +1,12 @@
 """Tests of rbctrl.urdf_model: yourdfpy on validated bytes, and why the checks come first."""
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from rbctrl.errors import UrdfStructureError, UrdfValueError, UrdfXmlError
 from rbctrl.model import Robot
+from rbctrl.robots import EXAMPLE_ROBOTS, locate_robot
 from rbctrl.urdf_checks import validate_urdf
 from rbctrl.urdf_model import parse_urdf_model, urdf_model_bytes
 
@@ -74,3 +76,42 @@ def test_write_read_is_exact(ur5, tmp_path):
         np.testing.assert_allclose(a.pi, b.pi, rtol=0, atol=1e-12)
     q = ur5.random_configuration(np.random.default_rng(0))
     np.testing.assert_allclose(back.mass_matrix(q), ur5.mass_matrix(q), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["rr_planar", *sorted(EXAMPLE_ROBOTS)])
+def test_validator_and_yourdfpy_read_the_same_robot(name):
+    """The strict ElementTree walk and yourdfpy's model agree on every joint (type, links,
+    origin, axis, limits, dynamics) and every link (mass, COM, inertia, mesh URIs)."""
+    src = locate_robot(name)
+    report = validate_urdf(src.urdf, package_dirs=src.package_dirs)
+    model = parse_urdf_model(src.urdf.read_bytes())
+    assert [j.name for j in report.joints] == [j.name for j in model.robot.joints]
+    for info, j in zip(report.joints, model.robot.joints):
+        assert (info.type, info.parent, info.child) == (j.type, j.parent, j.child)
+        origin = np.eye(4) if j.origin is None else j.origin
+        want = np.eye(4)
+        want[:3, :3], want[:3, 3] = pin.rpy.rpyToMatrix(*info.origin_rpy), info.origin_xyz
+        np.testing.assert_allclose(origin, want, atol=1e-12)
+        if j.axis is not None:
+            np.testing.assert_allclose(j.axis, info.axis, atol=0)
+        lim = j.limit
+        if lim is not None:
+            assert (lim.effort, lim.velocity) == (info.effort, info.velocity)
+        if info.type in ("revolute", "prismatic"):
+            assert (lim.lower, lim.upper) == (info.lower, info.upper)
+        dyn = j.dynamics
+        assert float(getattr(dyn, "damping", None) or 0.0) == info.damping
+        assert float(getattr(dyn, "friction", None) or 0.0) == info.friction
+    assert [li.name for li in report.links] == [lk.name for lk in model.robot.links]
+    for info, link in zip(report.links, model.robot.links):
+        inertial = link.inertial
+        assert (inertial is None) == (info.mass is None)
+        if inertial is not None:
+            assert inertial.mass == info.mass
+            np.testing.assert_allclose(inertial.origin[:3, 3], info.com, atol=0)
+            ixx, ixy, ixz, iyy, iyz, izz = info.inertia
+            full = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
+            np.testing.assert_array_equal(inertial.inertia, full)
+        uris = [g.geometry.mesh.filename for g in link.visuals + link.collisions
+                if g.geometry.mesh is not None]  # fmt: skip
+        assert len(dict.fromkeys(uris)) == len(info.mesh_files)
