@@ -70,11 +70,13 @@ __all__ = [
     "ExperimentResult",
     "ExportError",
     "ExportInfo",
+    "ExportedPlants",
     "GainBlowupWarning",
     "Hold",
     "InfeasibleError",
     "InvalidInputError",
     "JointStep",
+    "LmiModel",
     "LoadedDesign",
     "Metrics",
     "ModelError",
@@ -105,6 +107,7 @@ __all__ = [
     "Vertex",
     "Weights",
     "__version__",
+    "build_lmi_model",
     "build_polytope",
     "check_samples",
     "circle_trajectory",
@@ -112,13 +115,17 @@ __all__ = [
     "closed_loop_gamma",
     "closed_loop_poles",
     "coverage",
+    "dask_executor",
     "default_spec",
     "error_model",
     "export_animation",
+    "export_design_plants",
+    "export_plants",
     "hinf_norm",
     "lmi_violations",
     "load_design",
     "load_spec",
+    "model_result",
     "pd_gain",
     "region_violation",
     "render_html",
@@ -136,3 +143,22 @@ __all__ = [
     "synthesize_with_cuts",
     "validate_urdf",
 ]
+
+# Exports whose modules import cvxpy or yourdfpy (about 1 s each) load on first use (PEP 562).
+_LAZY = {
+    "LmiModel": "synthesis.cvxpy_model",
+    "build_lmi_model": "synthesis.cvxpy_model",
+    "model_result": "synthesis.cvxpy_model",
+    "ExportedPlants": "workflow.plant_export",
+    "export_design_plants": "workflow.plant_export",
+    "export_plants": "workflow.plant_export",
+    "dask_executor": "experiments.dask_cluster",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
