@@ -26,6 +26,8 @@ NumPy calls, few and large, which also keeps the BLAS thread pool busy only on l
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
@@ -38,6 +40,9 @@ __all__ = ["ipm"]
 PINF_FACTOR = 1e3
 #: A dual-feasible iterate with a relative gap below this is returned as "inaccurate".
 INACCURATE_GAP = 1e-6
+#: "infeasible" once the iterates X prove that no x with ‖x‖ ≤ INFEASIBLE_RADIUS
+#: satisfies the LMIs (Farkas certificate, see :func:`ipm`).
+INFEASIBLE_RADIUS = 1e8
 
 
 def _tr(a: np.ndarray) -> np.ndarray:
@@ -129,15 +134,30 @@ def _groups(prog) -> list[_Group]:
     return groups
 
 
-def ipm(prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60) -> tuple[np.ndarray, str, int]:
-    """Minimise cᵀx over the program's LMIs; returns (x, status, iterations).
+def ipm(
+    prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60, time_limit: float = np.inf
+) -> tuple[np.ndarray, str, int, float]:
+    """Minimise cᵀx over the program's LMIs.
 
     Status: "optimal" (relative gap and dual infeasibility below ``tol``, primal
     infeasibility below :data:`PINF_FACTOR`·tol), "inaccurate" (stopped early, but an
     iterate with dual infeasibility below tol and relative gap below
     :data:`INACCURATE_GAP` was met: that one is returned), else "max_iter", "diverged"
-    (‖y‖ beyond 1e12, typically an infeasible program) or "numerical_error".
+    (‖y‖ beyond 1e12), "numerical_error" or "infeasible".
+
+    Infeasibility (Farkas): the primal iterates X_b ⪰ 0 give, for every x with
+    F_b(x) ⪯ 0, i.e. S_b = C_b − Σ_k x_k A_bk ⪰ 0,
+    :math:`0 \\le \\sum_b⟨S_b, X_b⟩ = ⟨C, X⟩ - x^T\\mathcal A(X)`, so
+    :math:`‖x‖ \\ge -⟨C, X⟩/‖\\mathcal A(X)‖`. When an iterate has ⟨C, X⟩ < 0 and that
+    radius exceeds :data:`INFEASIBLE_RADIUS`, no solution of moderate size exists (an
+    infeasible program drives X along such a ray: the primal is unbounded below) and the
+    status is "infeasible" and the radius is returned as ``info``.
+
+    Returns:
+        (x, status, iterations, info): info is the radius of the Farkas certificate
+        (NaN unless "infeasible"). ``time_limit`` [s] stops with status "time_limit".
     """
+    t_start = time.perf_counter()
     nx = prog.nx
     b = -np.asarray(c, dtype=float)
     groups = _groups(prog)
@@ -175,6 +195,14 @@ def ipm(prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60) -> tuple[np.
             best = (relgap, y.copy())
         if max(relgap, dinf) < tol and pinf < PINF_FACTOR * tol:
             status = "optimal"
+            break
+        cx = float(Cv @ xv)
+        if cx < 0:
+            radius = -cx / max(float(np.linalg.norm(A @ xv)), 1e-300)
+            if radius > INFEASIBLE_RADIUS:
+                return y, "infeasible", it, radius
+        if time.perf_counter() - t_start > time_limit:
+            status = "time_limit"
             break
         if it == max_iter:
             break
@@ -243,6 +271,6 @@ def ipm(prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60) -> tuple[np.
         y = y + ad * dy
     if status != "optimal":
         if best[0] < INACCURATE_GAP:
-            return best[1], "inaccurate", it
-        return best[1], status, it
-    return y, status, it
+            return best[1], "inaccurate", it, np.nan
+        return best[1], status, it, np.nan
+    return y, status, it, np.nan

@@ -13,7 +13,7 @@ import numpy as np
 from rbctrl import _sdp
 from rbctrl.regions import region_terms
 
-__all__ = ["build_program", "hinf_terms", "region_Bs"]
+__all__ = ["build_program", "certified_mu", "hinf_terms", "region_Bs"]
 
 
 def hinf_terms(A, B, C, D):
@@ -32,14 +32,21 @@ def hinf_terms(A, B, C, D):
     ]
 
 
-def region_Bs(vertices, region_vertices: str) -> list[np.ndarray]:
-    """Input matrices B at which the region LMIs are imposed (see :func:`synthesize`)."""
+def region_Bs(vertices, region_vertices: str) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Pairs (A, B) at which the region LMIs are imposed (see :func:`synthesize`).
+
+    The region LMI of Chilali & Gahinet (1996) is affine in (A, B) jointly for a fixed
+    (W̃, Z̃), so imposing it at every distinct pair certifies every convex combination;
+    "nominal" uses the mean pair.
+    """
     if region_vertices == "nominal":
-        return [np.mean([v.B for v in vertices], axis=0)]
-    out: list[np.ndarray] = []
-    for v in vertices:  # the LMIs are affine in B: distinct B's suffice
-        if not any(np.array_equal(v.B, s) for s in out):
-            out.append(v.B)
+        return [
+            (np.mean([v.A for v in vertices], axis=0), np.mean([v.B for v in vertices], axis=0))
+        ]
+    out: list[tuple[np.ndarray, np.ndarray]] = []
+    for v in vertices:
+        if not any(np.array_equal(v.A, a) and np.array_equal(v.B, b) for a, b in out):
+            out.append((v.A, v.B))
     return out
 
 
@@ -47,8 +54,10 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
     """The LMI program of :func:`rbctrl.synthesis.synthesize` and its cost vector (min μ).
 
     Variables W̃ (2n×2n, symmetric), Z̃ (n×2n), μ, and t when ``k_bound`` is given; blocks
-    "W>0", "hinf[i]" per vertex, "region{j}[i]" per region block and B of
-    :func:`region_Bs`, and "W>tI", "|K|<k" for the gain bound.
+    "W>0", "hinf[i]" per vertex (with that vertex's own A_i, B_i, B1_i: Eq. (35) is affine
+    in (A, B) and convex in B1, so the polytope may vary A too), "region{j}[i]" per region
+    block and (A, B) pair of :func:`region_Bs`, and "W>tI", "|K|<k" for the gain bound.
+    The performance output C, D is shared (it comes from the weights, not the plant).
     """
     n = vertices[0].n
     N = 2 * n
@@ -57,14 +66,13 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
     if k_bound is not None:
         variables.append(("t", (1, 1), False))
     prog = _sdp.LmiProgram(variables)
-    A = vertices[0].A
     eye = np.eye(N)
     prog.add_terms("W>0", np.zeros((N, N)), [("W", -0.5 * eye, eye, 1)])
     for i, v in enumerate(vertices):
         B1 = np.vstack([v.B1 / s_w, np.zeros((p, n))])
-        prog.add_terms(f"hinf[{i}]", B1 @ B1.T, hinf_terms(A, v.B, C, D))  # Eq. (35)
+        prog.add_terms(f"hinf[{i}]", B1 @ B1.T, hinf_terms(v.A, v.B, C, D))  # Eq. (35)
     if region is not None:
-        for i, B in enumerate(region_Bs(vertices, region_vertices)):
+        for i, (A, B) in enumerate(region_Bs(vertices, region_vertices)):
             # Chilali & Gahinet (1996), Thm 2.2
             for j, terms in enumerate(region_terms(region, A, B, region_margin)):
                 d = terms[0][2].shape[0]
@@ -85,3 +93,46 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
     c = np.zeros(prog.nx)
     c[prog.offsets["mu"][0]] = 1.0
     return prog, c
+
+
+def certified_mu(prog, x: np.ndarray, N: int) -> tuple[float, float]:
+    """The smallest μ (to a relative 1e-10..1e-6) that the (W̃, Z̃) of x provably satisfy.
+
+    Each block "hinf[i]" is :math:`\\begin{bmatrix}P_i & Q_i^T\\\\ Q_i & -μI\\end{bmatrix}`
+    with P_i, Q_i independent of μ; by a Schur complement it is ≺ 0 iff P_i ≺ 0 and
+    :math:`μ > λ_{max}(Q_i(-P_i)^{-1}Q_i^T)`. The returned μ is the largest of that bound
+    over the vertices (times 1 + δ) and x's own μ, checked by ``eigvalsh`` of every block:
+    each largest eigenvalue is < 0, and W̃ ≻ 0.
+
+    Returns:
+        (μ, how much it exceeds x's μ, relative); μ = inf when some P_i ⊀ 0 or W̃ ⊁ 0
+        (no μ makes those (W̃, Z̃) feasible).
+    """
+    x = np.asarray(x, dtype=float)
+    k = prog.offsets["mu"][0]
+    mu_x = float(x[k])
+    Wt = prog.value("W", x)
+    if not np.all(np.isfinite(x)) or np.linalg.eigvalsh(0.5 * (Wt + Wt.T))[0] <= 0:
+        return np.inf, np.inf
+    x0 = x.copy()
+    x0[k] = 0.0
+    idx = [i for i, lab in enumerate(prog.labels) if lab.startswith("hinf[")]
+    need = 0.0
+    for i in idx:
+        f0, fk = prog.blocks[i]
+        F = f0 + np.tensordot(x0, fk, axes=1)
+        P, Q = F[:N, :N], F[N:, :N]
+        try:
+            L = np.linalg.cholesky(-0.5 * (P + P.T))
+        except np.linalg.LinAlgError:
+            return np.inf, np.inf
+        Y = np.linalg.solve(L, Q.T)  # Q(−P)⁻¹Qᵀ = YᵀY
+        need = max(need, float(np.linalg.eigvalsh(Y.T @ Y)[-1]))
+    for delta in (1e-10, 1e-9, 1e-8, 1e-7, 1e-6):
+        mu = max(mu_x, need * (1.0 + delta))
+        x1 = x.copy()
+        x1[k] = mu
+        blocks = [prog.blocks[i] for i in idx]
+        if all(np.linalg.eigvalsh(f0 + np.tensordot(x1, fk, axes=1))[-1] < 0 for f0, fk in blocks):
+            return mu, (mu - mu_x) / max(abs(mu_x), 1e-300)
+    return np.inf, np.inf

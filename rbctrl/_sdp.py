@@ -26,7 +26,31 @@ import scipy.sparse as sp
 
 from rbctrl._ipm import ipm
 
-__all__ = ["LmiProgram", "SdpSolution", "block_margins", "solve"]
+__all__ = ["LmiProgram", "SdpSolution", "block_margins", "check_options", "solve"]
+
+SOLVERS = ("IPM", "CLARABEL", "SCS")
+_IPM_OPTIONS = frozenset({"tol", "max_iter"})
+#: SCS 3 settings (https://www.cvxgrp.org/scs/api/settings.html).
+_SCS_OPTIONS = frozenset(
+    {
+        "normalize",
+        "scale",
+        "adaptive_scale",
+        "rho_x",
+        "max_iters",
+        "eps_abs",
+        "eps_rel",
+        "eps_infeas",
+        "alpha",
+        "time_limit_secs",
+        "verbose",
+        "acceleration_lookback",
+        "acceleration_interval",
+        "write_data_filename",
+        "log_csv_filename",
+        "warm_start",
+    }
+)
 
 
 def _tri(d: int, lower: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -50,6 +74,7 @@ class SdpSolution:
     iterations: int
     solve_time: float
     raw_status: str
+    info: str = ""
 
 
 class LmiProgram:
@@ -155,18 +180,50 @@ _CLARABEL_STATUS = {"Solved": "optimal", "AlmostSolved": "inaccurate"}
 _SCS_STATUS = {"solved": "optimal", "solved_inaccurate": "inaccurate"}
 
 
-def solve(prog: LmiProgram, c: np.ndarray, solver: str, options: dict | None = None) -> SdpSolution:
+def check_options(solver: str, options: dict | None) -> None:
+    """Raise ValueError for an unknown back-end or an option it does not have."""
+    if solver not in SOLVERS:
+        raise ValueError(f"unknown solver {solver!r}; expected 'IPM', 'CLARABEL' or 'SCS'")
+    keys = set(options or {})
+    if solver == "IPM":
+        known = _IPM_OPTIONS
+    elif solver == "SCS":
+        known = _SCS_OPTIONS
+    else:
+        import clarabel
+
+        st = clarabel.DefaultSettings()
+        known = {k for k in keys if hasattr(st, k)}
+    bad = sorted(keys - set(known))
+    if bad:
+        raise ValueError(f"unknown {solver} option(s) {bad}")
+
+
+def solve(
+    prog: LmiProgram,
+    c: np.ndarray,
+    solver: str,
+    options: dict | None = None,
+    time_limit: float = np.inf,
+) -> SdpSolution:
     """Minimise cᵀx over the program's LMIs with one back-end ("IPM", "CLARABEL", "SCS").
 
     Statuses are normalised to "optimal", "inaccurate", "infeasible", "unbounded",
-    "max_iter" or the back-end's own word; the raw status is kept.
+    "max_iter", "time_limit" or the back-end's own word; the raw status is kept.
+    ``time_limit`` [s] is handed to the back-end (Clarabel ``time_limit``, SCS
+    ``time_limit_secs``, the IPM checks it every iteration). Unknown options raise
+    ValueError (:func:`check_options`).
     """
+    check_options(solver, options)
     opts = dict(options or {})
     t0 = time.perf_counter()
     if solver == "IPM":
         with np.errstate(over="ignore", invalid="ignore"):
-            x, status, it = ipm(prog, c, opts.pop("tol", 1e-8), opts.pop("max_iter", 60))
-        return SdpSolution(x, status, solver, it, time.perf_counter() - t0, status)
+            x, status, it, radius = ipm(
+                prog, c, opts.pop("tol", 1e-8), opts.pop("max_iter", 60), time_limit
+            )
+        info = f"no solution with |x| <= {radius:.1e} (Farkas)" if status == "infeasible" else ""
+        return SdpSolution(x, status, solver, it, time.perf_counter() - t0, status, info)
     if solver == "CLARABEL":
         import clarabel
 
@@ -174,6 +231,8 @@ def solve(prog: LmiProgram, c: np.ndarray, solver: str, options: dict | None = N
         st = clarabel.DefaultSettings()
         st.verbose = False
         st.direct_solve_method = "faer"
+        if np.isfinite(time_limit):
+            st.time_limit = float(time_limit)
         for k, v in opts.items():
             setattr(st, k, v)
         cones = [clarabel.PSDTriangleConeT(d) for d in dims]
@@ -187,6 +246,8 @@ def solve(prog: LmiProgram, c: np.ndarray, solver: str, options: dict | None = N
             status = "unbounded"
         elif raw == "MaxIterations":
             status = "max_iter"
+        elif raw == "MaxTime":
+            status = "time_limit"
         x = np.array(sol.x, dtype=float)
         return SdpSolution(x, status, solver, int(sol.iterations), time.perf_counter() - t0, raw)
     if solver == "SCS":
@@ -194,6 +255,8 @@ def solve(prog: LmiProgram, c: np.ndarray, solver: str, options: dict | None = N
 
         Am, bv, dims = _stack(prog, lower=True)
         settings = {"verbose": False, "eps_abs": 1e-9, "eps_rel": 1e-9, "max_iters": 200000}
+        if np.isfinite(time_limit):
+            settings["time_limit_secs"] = float(time_limit)
         settings.update(opts)
         data = {"A": Am, "b": bv, "c": np.asarray(c, float)}
         out = scs.SCS(data, {"s": dims}, **settings).solve()

@@ -62,7 +62,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rbctrl import _sdp
-from rbctrl._program import build_program
+from rbctrl._program import build_program, certified_mu
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import Vertex
 from rbctrl.regions import PoleRegion
@@ -83,8 +83,10 @@ __all__ = [
     "DEFAULT_WEIGHTS",
     "FALLBACK",
     "LMI_TOL",
+    "MU_REPAIR_RTOL",
     "REGION_MARGIN",
     "REGION_RTOL",
+    "TIME_LIMIT",
     "GainBlowupWarning",
     "SynthesisResult",
     "Weights",
@@ -100,8 +102,14 @@ REGION_MARGIN = 1e-6
 #: (relative, :func:`rbctrl.regions.region_violation`) before the region is imposed at
 #: every vertex instead.
 REGION_RTOL = 1e-3
-#: Largest LMI margin at which an "inaccurate" solver answer is still accepted.
+#: Largest normalised margin of a region or gain-bound block of an accepted answer (the
+#: H∞ blocks must be strictly negative definite, see :func:`_accept`).
 LMI_TOL = 1e-7
+#: Largest relative raise of μ that turns a solver's answer into a verified one.
+MU_REPAIR_RTOL = 1e-2
+#: Wall-time cap of the whole solver chain of :func:`synthesize` [s] (each back-end is
+#: given what is left; Clarabel needs about 25 s at n = 7 on a loaded 2-core machine).
+TIME_LIMIT = 60.0
 #: The next solver to try when one fails (``fallback=True``).
 FALLBACK = {"IPM": "CLARABEL", "CLARABEL": "SCS", "SCS": None}
 
@@ -165,15 +173,20 @@ def synthesize(
     k_bound: float | None = None,
     fallback: bool = True,
     region_vertices: str = "all",
+    time_limit: float = TIME_LIMIT,
 ) -> SynthesisResult:
     """Minimise γ over the polytope, Eq. (35) with regions; return the verified design.
 
-    Whatever the solver, the answer is re-checked
-    (:func:`~rbctrl.synthesis_result.certify_solution`): every LMI block's largest eigenvalue
-    (``lmi_margin``), the independent H∞ norm of every vertex (≤ γ(1 + 1e-4)) and every
-    vertex's closed-loop poles against the region; a solution failing a check, or whose
-    K = Z̃W̃⁻¹ cannot be formed (singular W̃), counts as a failed attempt and the next solver
-    is tried.
+    Whatever the solver and its status, acceptance is verification: the reported γ is
+    :math:`s_w\\sqrt{μ}` for a μ at which every vertex's H∞ block of Eq. (35) has a
+    negative largest eigenvalue (``eigvalsh``) with the returned W̃, Z̃ — the solver's μ,
+    raised when needed by at most :data:`MU_REPAIR_RTOL` (``attempts`` then notes
+    "mu_raised") — and every other block passes its margin (:func:`_accept`). Then
+    :func:`~rbctrl.synthesis_result.certify_solution` checks the independent H∞ norm of
+    every vertex (≤ γ(1 + 1e-4)) and every vertex's closed-loop poles against the region.
+    A solution failing a check, or whose K = Z̃W̃⁻¹ cannot be formed (singular W̃), or a
+    back-end that crashes, counts as a failed attempt and the next solver is tried.
+    The default IPM detects infeasibility itself (Farkas certificate, :func:`rbctrl._ipm.ipm`).
 
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
@@ -183,7 +196,8 @@ def synthesize(
             D1 = 0, no region); warns with :class:`GainBlowupWarning` if max|K| > 1e4.
         solver: "auto" (default: "IPM" in robust mode, "CLARABEL" in paper mode, whose
             program has no finite optimum), "IPM" (:mod:`rbctrl._ipm`), "CLARABEL" or "SCS".
-        solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``).
+        solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``); an
+            option that solver does not have raises InvalidInputError.
         k_bound: Optional bound κ on the spectral norm ‖K‖₂ (conservative: via W̃ ⪰ tI and
             ‖Z̃‖₂ ≤ κt).
         fallback: Retry with the next solver (IPM → Clarabel → SCS with eps 1e-9) on failure.
@@ -194,10 +208,17 @@ def synthesize(
             poles afterwards: a pole outside by at most :data:`REGION_RTOL` (relative) is
             accepted and reported in ``region_violation``; beyond that the program is
             re-solved with "all". The H∞ certificate is at every vertex in both cases.
+        time_limit: Wall-time cap [s] of the whole chain (every back-end gets what is
+            left; a back-end skipped for lack of time is recorded in ``attempts``).
+
+    Every vertex's own A_i, B_i, B1_i enter the program (Eq. (35) is affine in (A, B)).
 
     Raises:
-        InfeasibleError: The LMIs have no solution for this region, weights and bound.
-        SolverError: No solver returned a solution that passes the re-checks.
+        InfeasibleError: The LMIs have no solution for this region, weights and bound
+            (``region``, ``weights``, ``k_bound`` and ``attempts`` attached).
+        SolverError: No solver returned a solution that passes the re-checks within
+            ``time_limit`` (``attempts`` attached).
+        InvalidInputError: Bad vertices, mode, solver name or solver option.
     """
     vs = _check_vertices(vertices)
     if mode == "paper":
@@ -211,15 +232,24 @@ def synthesize(
         )
     if solver == "auto":
         solver = "CLARABEL" if mode == "paper" else "IPM"
+    try:
+        _sdp.check_options(solver, solver_options)
+    except ValueError as exc:
+        raise InvalidInputError(str(exc), value=solver) from exc
+    if not time_limit > 0:
+        raise InvalidInputError(f"time_limit must be > 0 [s], got {time_limit}", value=time_limit)
+    deadline = time.perf_counter() + float(time_limit)
     C, D = weights.matrices(vs[0].n)
     s_w = max(float(np.abs(v.B1).max()) for v in vs) or 1.0
     problem = _Problem(vs, region, weights, mode, k_bound, C, D, s_w)
     attempts: list[str] = []
     try:
-        return _solve(problem, region_vertices, solver, solver_options, fallback, attempts)
+        return _solve(
+            problem, region_vertices, solver, solver_options, fallback, attempts, deadline
+        )
     except _RegionMissed:
         attempts.append("region_vertices:nominal->all")
-        return _solve(problem, "all", solver, solver_options, fallback, attempts)
+        return _solve(problem, "all", solver, solver_options, fallback, attempts, deadline)
 
 
 class _RegionMissed(Exception):
@@ -233,9 +263,12 @@ def _solve(
     options: dict | None,
     fallback: bool,
     attempts: list[str],
+    deadline: float = np.inf,
 ) -> SynthesisResult:
     """Build the program once; try ``solver``, then its :data:`FALLBACK` chain, until an
-    answer passes :func:`~rbctrl.synthesis_result.certify_solution` (``attempts`` grows)."""
+    answer passes :func:`_accept` and :func:`~rbctrl.synthesis_result.certify_solution`
+    (``attempts`` grows by one entry per back-end called, crashes included), or the
+    ``deadline`` (a :func:`time.perf_counter` value) passes."""
     t0 = time.perf_counter()
     prog, c = build_program(
         p.vertices, p.region, p.C, p.D, p.k_bound, p.s_w, region_vertices, REGION_MARGIN
@@ -243,31 +276,39 @@ def _solve(
     compile_time = time.perf_counter() - t0
     name, opts, last_err = solver, options, None
     while name is not None:
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0:
+            attempts.append(f"{name}:skipped(time cap)")
+            last_err = "the time cap of the solver chain was reached"
+            break
         try:
-            sol = _sdp.solve(prog, c, name, opts)
-        except ValueError as exc:
-            raise InvalidInputError(str(exc), value=name) from exc
-        except Exception as exc:  # a back-end crash
+            sol = _sdp.solve(prog, c, name, opts, time_limit=remaining)
+        except Exception as exc:  # a back-end crash: recorded, then the next back-end
             sol, last_err = None, f"{name} raised {exc!r}"
+            attempts.append(f"{name}:crashed({type(exc).__name__})")
         if sol is not None:
             attempts.append(f"{name}:{sol.status}")
             if sol.status == "infeasible":
+                why = f"; {sol.info}" if sol.info else ""
                 raise InfeasibleError(
-                    f"LMIs infeasible for {p.describe()} ({name})",
+                    f"LMIs infeasible for {p.describe()} ({name}{why})",
                     region=p.region,
                     weights=p.weights,
                     k_bound=p.k_bound,
+                    attempts=tuple(attempts),
                 )
-            finite = bool(np.all(np.isfinite(sol.x)))
-            margin = float(_sdp.block_margins(prog, sol.x).max()) if finite else np.inf
-            ok = sol.status == "optimal" or (sol.status == "inaccurate" and margin <= LMI_TOL)
-            if p.mode == "paper":
-                ok = ok or finite
-            if ok:
+            x, margin, why = _accept(prog, sol, p)
+            if x is None:
+                last_err = f"{name}: {why}"
+                if sol.status in ("optimal", "inaccurate"):
+                    attempts[-1] += ":refused"
+            else:
+                if x is not sol.x:
+                    attempts[-1] += f":{why}"
                 try:
                     res = certify_solution(
                         prog,
-                        sol.x,
+                        x,
                         p.vertices,
                         region=p.region,
                         C=p.C,
@@ -297,10 +338,42 @@ def _solve(
                         attempts=tuple(attempts),
                         region_vertices=region_vertices,
                     )
-            else:
-                last_err = f"{name} returned status {sol.raw_status!r}, LMI margin {margin:.2e}"
         name = FALLBACK.get(name) if fallback else None
         opts = {"eps_abs": 1e-9, "eps_rel": 1e-9} if name == "SCS" else None
     raise SolverError(
         f"no verified solution for {p.describe()}: {last_err}", attempts=tuple(attempts)
     )
+
+
+def _accept(prog, sol, p: _Problem) -> tuple[np.ndarray | None, float, str]:
+    """The answer of ``sol`` that the LMIs provably hold at, or None and the reason.
+
+    Whatever the status, μ is raised to :func:`rbctrl._program.certified_mu` (every
+    "hinf" block then has a negative largest eigenvalue and W̃ ≻ 0); the other blocks
+    (region, gain bound) must have a normalised margin ≤ :data:`LMI_TOL` — they are
+    tightened by :data:`REGION_MARGIN` and the poles are checked independently. In
+    robust mode only "optimal" and "inaccurate" answers qualify and μ may rise by at
+    most :data:`MU_REPAIR_RTOL` (a larger raise is a poor answer, not round-off).
+
+    Returns:
+        (x, largest normalised block margin, note): note is "mu_raised=…" when μ was
+        raised, else ""; x is ``sol.x`` itself when unchanged.
+    """
+    if p.mode != "paper" and sol.status not in ("optimal", "inaccurate"):
+        return None, np.inf, f"returned status {sol.raw_status!r}"
+    if not np.all(np.isfinite(sol.x)):
+        return None, np.inf, "returned non-finite values"
+    mu, rise = certified_mu(prog, sol.x, 2 * p.vertices[0].n)
+    if not np.isfinite(mu):
+        return None, np.inf, "no μ satisfies the H∞ blocks with its W̃, Z̃ (W̃ ⊁ 0 or P ⊀ 0)"
+    if p.mode != "paper" and rise > MU_REPAIR_RTOL:
+        return None, np.inf, f"its μ violates the H∞ blocks (needs +{rise:.2e} relative)"
+    x = sol.x
+    if rise > 0:
+        x = sol.x.copy()
+        x[prog.offsets["mu"][0]] = mu
+    margins = _sdp.block_margins(prog, x)
+    other = [m for m, lab in zip(margins, prog.labels) if not lab.startswith(("hinf[", "W>0"))]
+    if other and max(other) > LMI_TOL:
+        return None, np.inf, f"LMI margin {max(other):.2e} > {LMI_TOL:g} (region/gain bound)"
+    return x, float(margins.max()), (f"mu_raised={rise:.2e}" if rise > 0 else "")

@@ -31,7 +31,8 @@ HINF_RTOL = 1e-4
 
 
 class GainBlowupWarning(RuntimeWarning):
-    """The synthesised gain has entries above 1e4: Eq. (35) had no finite optimum."""
+    """The synthesised gain has entries above 1e4 (in any mode): Eq. (35) had no finite
+    optimum, or the region and weights leave the gains practically unbounded."""
 
 
 @dataclass(frozen=True)
@@ -110,8 +111,8 @@ def certify_solution(
         region: Pole region, or ``None``.
         C, D: Performance output z = Cx + Du (:meth:`rbctrl.weights.Weights.matrices`).
         s_w: Disturbance scaling used when building ``prog`` (γ = s_w √μ).
-        mode: "robust" checks the H∞ norms and the region; "paper" only warns with
-            :class:`GainBlowupWarning` when max|K| > :data:`BLOWUP_GAIN`.
+        mode: "robust" checks the H∞ norms and the region; "paper" does not. Both warn
+            with :class:`GainBlowupWarning` when max|K| > :data:`BLOWUP_GAIN`.
         margin: The LMI margin of x, recorded as ``lmi_margin``.
         region_rtol: Largest accepted relative pole distance outside the region.
 
@@ -136,15 +137,20 @@ def certify_solution(
     except (np.linalg.LinAlgError, ValueError, FloatingPointError) as exc:
         raise SolverError(f"the solution cannot be finished ({exc})", value=mu_s) from exc
     violation = -np.inf if region is None else region_violation(poles, region)
-    if mode == "paper":
-        if np.abs(K).max() > BLOWUP_GAIN:
-            warnings.warn(
-                f"Eq. (35) as written has no finite optimum: max|K| = {np.abs(K).max():.3g} > "
-                f"{BLOWUP_GAIN:g} (γ = {gamma:.3g}); use mode='robust'",
-                GainBlowupWarning,
-                stacklevel=4,  # certify_solution < _solve < synthesize < the caller
-            )
-    else:
+    if np.abs(K).max() > BLOWUP_GAIN:
+        warnings.warn(
+            f"max|K| = {np.abs(K).max():.3g} > {BLOWUP_GAIN:g} (γ = {gamma:.3g}): "
+            + (
+                "Eq. (35) as written has no finite optimum; use mode='robust'"
+                if mode == "paper"
+                else "without a pole region or gain bound the program may have no finite optimum"
+                if region is None
+                else "the region and weights allow very large gains"
+            ),
+            GainBlowupWarning,
+            stacklevel=4,  # certify_solution < _solve < synthesize < the caller
+        )
+    if mode != "paper":
         if not np.all(norms <= gamma * (1 + HINF_RTOL)):
             raise SolverError(
                 f"independent H∞ norm {norms.max():.6g} exceeds the LMI bound γ = {gamma:.6g}",

@@ -179,10 +179,10 @@ def _singular_first_answer(monkeypatch):
     """Make the first solver call return W̃ = Z̃ = 0, μ = 1 with status "optimal"."""
     real, calls = _sdp.solve, []
 
-    def fake(prog, c, name, options=None):
+    def fake(prog, c, name, options=None, time_limit=np.inf):
         calls.append(name)
         if len(calls) > 1:
-            return real(prog, c, name, options)
+            return real(prog, c, name, options, time_limit)
         x = np.zeros(prog.nx)
         x[prog.offsets["mu"][0]] = 1.0
         return _sdp.SdpSolution(x, "optimal", name, 1, 0.0, "fake")
@@ -192,9 +192,9 @@ def _singular_first_answer(monkeypatch):
 
 @pytest.mark.parametrize("mode", ["robust", "paper"])
 def test_singular_w_is_a_solver_error(monkeypatch, mode):
-    """An answer with singular W̃ (no K = Z̃W̃⁻¹) is refused with SolverError, not LinAlgError."""
+    """An answer with singular W̃ (no K = Z̃W̃⁻¹, no μ) is a SolverError, not LinAlgError."""
     _singular_first_answer(monkeypatch)
-    with pytest.raises(SolverError, match="cannot be finished") as info:
+    with pytest.raises(SolverError, match="no μ satisfies") as info:
         synthesize(PAPER_VERTICES[:1], mode=mode, solver="CLARABEL", fallback=False)
     assert info.value.attempts == ("CLARABEL:optimal:refused",)
 
