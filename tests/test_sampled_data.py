@@ -20,7 +20,7 @@ from rbctrl.verification import closed_loop, hinf_norm
 
 
 def _first_order(a, b, k, dt):
-    """ẋ = ax + bu + w, u = −kx, z = x sampled: Φ = e^{a dt} − bk(e^{a dt} − 1)/a, Γ = (e^{a dt} − 1)/a."""
+    """ẋ = ax + bu + w, u = −kx, z = x at dt: Φ = e^{a dt} − bkΓ, Γ = (e^{a dt} − 1)/a."""
     g = (np.exp(a * dt) - 1) / a
     return np.exp(a * dt) - b * k * g, g
 
