@@ -115,3 +115,28 @@ __all__ = [
     "synthesize_with_cuts",
     "validate_urdf",
 ]
+
+from .certificate import (  # noqa: E402
+    PolytopeCertificate,
+    SampledCertificate,
+    ScenarioCertificate,
+    polytope_certificate,
+    sampled_certificate,
+    scenario_certificate,
+)
+from .sampled_data import SampledDataCheck, SampledDataWarning, check_sampled_data  # noqa: E402
+from .worstcase import WorstCase, worst_case  # noqa: E402
+
+__all__ += [
+    "PolytopeCertificate",
+    "SampledCertificate",
+    "SampledDataCheck",
+    "SampledDataWarning",
+    "ScenarioCertificate",
+    "WorstCase",
+    "check_sampled_data",
+    "polytope_certificate",
+    "sampled_certificate",
+    "scenario_certificate",
+    "worst_case",
+]
