@@ -41,8 +41,12 @@ PINF_FACTOR = 1e3
 #: A dual-feasible iterate with a relative gap below this is returned as "inaccurate".
 INACCURATE_GAP = 1e-6
 #: "infeasible" once the iterates X prove that no x with ‖x‖ ≤ INFEASIBLE_RADIUS
-#: satisfies the LMIs (Farkas certificate, see :func:`ipm`).
-INFEASIBLE_RADIUS = 1e8
+#: satisfies the LMIs (Farkas certificate, see :func:`ipm`). The programs of
+#: :mod:`rbctrl._program` are scaled so that their solutions have ‖x‖ of order 1–10
+#: (measured: RR box 2.0, n = 7 5.4, RR with α = 10 and ‖K‖₂ ≤ 1e4 about 1e2); round-off
+#: limits what X can prove: the ray of an infeasible program stalls at radii 1e7–1e8, and
+#: the phase-one residual ‖b − 𝒜(X)‖ ≈ 3e-9 against s* ≈ 6e-4 proves about 2e5.
+INFEASIBLE_RADIUS = 1e5
 
 
 def _tr(a: np.ndarray) -> np.ndarray:
@@ -136,7 +140,7 @@ def _groups(prog) -> list[_Group]:
 
 def ipm(
     prog, c: np.ndarray, tol: float = 1e-8, max_iter: int = 60, time_limit: float = np.inf
-) -> tuple[np.ndarray, str, int, float]:
+) -> tuple[np.ndarray, str, int, dict]:
     """Minimise cᵀx over the program's LMIs.
 
     Status: "optimal" (relative gap and dual infeasibility below ``tol``, primal
@@ -154,8 +158,11 @@ def ipm(
     status is "infeasible" and the radius is returned as ``info``.
 
     Returns:
-        (x, status, iterations, info): info is the radius of the Farkas certificate
-        (NaN unless "infeasible"). ``time_limit`` [s] stops with status "time_limit".
+        (x, status, iterations, info): info holds "radius", the radius of the Farkas
+        certificate, when "infeasible"; when "optimal", "primal_obj" ⟨C, X⟩ and
+        "primal_res" ‖b − 𝒜(X)‖ of the final X, from which, for every feasible x,
+        :math:`b^Tx \\le ⟨C, X⟩ + ‖x‖\\,‖b - \\mathcal A(X)‖` (weak duality).
+        ``time_limit`` [s] stops with status "time_limit".
     """
     t_start = time.perf_counter()
     nx = prog.nx
@@ -195,12 +202,13 @@ def ipm(
             best = (relgap, y.copy())
         if max(relgap, dinf) < tol and pinf < PINF_FACTOR * tol:
             status = "optimal"
+            info = {"primal_obj": float(Cv @ xv), "primal_res": float(np.linalg.norm(Rp))}
             break
         cx = float(Cv @ xv)
         if cx < 0:
             radius = -cx / max(float(np.linalg.norm(A @ xv)), 1e-300)
             if radius > INFEASIBLE_RADIUS:
-                return y, "infeasible", it, radius
+                return y, "infeasible", it, {"radius": radius}
         if time.perf_counter() - t_start > time_limit:
             status = "time_limit"
             break
@@ -271,6 +279,6 @@ def ipm(
         y = y + ad * dy
     if status != "optimal":
         if best[0] < INACCURATE_GAP:
-            return best[1], "inaccurate", it, np.nan
-        return best[1], status, it, np.nan
-    return y, status, it, np.nan
+            return best[1], "inaccurate", it, {}
+        return best[1], status, it, {}
+    return y, status, it, info

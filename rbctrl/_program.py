@@ -50,7 +50,9 @@ def region_Bs(vertices, region_vertices: str) -> list[tuple[np.ndarray, np.ndarr
     return out
 
 
-def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_margin):
+def build_program(
+    vertices, region, C, D, k_bound, s_w, region_vertices, region_margin, phase_one=False
+):
     """The LMI program of :func:`rbctrl.synthesis.synthesize` and its cost vector (min μ).
 
     Variables W̃ (2n×2n, symmetric), Z̃ (n×2n), μ, and t when ``k_bound`` is given; blocks
@@ -58,6 +60,12 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
     in (A, B) and convex in B1, so the polytope may vary A too), "region{j}[i]" per region
     block and (A, B) pair of :func:`region_Bs`, and "W>tI", "|K|<k" for the gain bound.
     The performance output C, D is shared (it comes from the weights, not the plant).
+
+    ``phase_one=True`` gives the feasibility program instead: a variable s subtracted as
+    sI from every block, a block "s>-1" (s ≥ −1) and the cost min s. Its optimum s* is
+    :math:`\\min_x \\max_b λ_{max}(F_b(x))` (bounded below by −1), so s* > 0 proves the
+    LMIs infeasible, and its dual (X_b ⪰ 0, Σ tr X_b ≤ 1, 𝒜(X) = 0) is a normalised
+    Farkas certificate.
     """
     n = vertices[0].n
     N = 2 * n
@@ -65,7 +73,9 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
     variables = [("W", (N, N), True), ("Z", (n, N), False), ("mu", (1, 1), False)]
     if k_bound is not None:
         variables.append(("t", (1, 1), False))
-    prog = _sdp.LmiProgram(variables)
+    if phase_one:
+        variables.append(("s", (1, 1), False))
+    prog = _LmiProgram(variables, phase_one)
     eye = np.eye(N)
     prog.add_terms("W>0", np.zeros((N, N)), [("W", -0.5 * eye, eye, 1)])
     for i, v in enumerate(vertices):
@@ -91,8 +101,26 @@ def build_program(vertices, region, C, D, k_bound, s_w, region_vertices, region_
             [("t", -0.5 * kb * np.eye(d), np.eye(d), d), ("Z", -E1, E2, 1)],
         )
     c = np.zeros(prog.nx)
-    c[prog.offsets["mu"][0]] = 1.0
+    if phase_one:
+        prog.add_terms("s>-1", -np.eye(1), [])
+        c[prog.offsets["s"][0]] = 1.0
+    else:
+        c[prog.offsets["mu"][0]] = 1.0
     return prog, c
+
+
+class _LmiProgram(_sdp.LmiProgram):
+    """An LmiProgram whose blocks all get the term −sI when ``phase_one`` (private)."""
+
+    def __init__(self, variables, phase_one: bool) -> None:
+        super().__init__(variables)
+        self._phase_one = phase_one
+
+    def add_terms(self, label, f0, terms) -> None:
+        if self._phase_one:
+            d = np.shape(f0)[0]
+            terms = [*terms, ("s", -0.5 * np.eye(d), np.eye(d), d)]
+        super().add_terms(label, f0, terms)
 
 
 def certified_mu(prog, x: np.ndarray, N: int) -> tuple[float, float]:

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -75,6 +75,7 @@ class SdpSolution:
     solve_time: float
     raw_status: str
     info: str = ""
+    extra: dict = field(default_factory=dict)
 
 
 class LmiProgram:
@@ -219,11 +220,13 @@ def solve(
     t0 = time.perf_counter()
     if solver == "IPM":
         with np.errstate(over="ignore", invalid="ignore"):
-            x, status, it, radius = ipm(
+            x, status, it, extra = ipm(
                 prog, c, opts.pop("tol", 1e-8), opts.pop("max_iter", 60), time_limit
             )
-        info = f"no solution with |x| <= {radius:.1e} (Farkas)" if status == "infeasible" else ""
-        return SdpSolution(x, status, solver, it, time.perf_counter() - t0, status, info)
+        info = ""
+        if status == "infeasible":
+            info = f"no solution with |x| <= {extra['radius']:.1e} (Farkas certificate)"
+        return SdpSolution(x, status, solver, it, time.perf_counter() - t0, status, info, extra)
     if solver == "CLARABEL":
         import clarabel
 

@@ -56,12 +56,13 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rbctrl import _sdp
+from rbctrl._ipm import INFEASIBLE_RADIUS
 from rbctrl._program import build_program, certified_mu
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import Vertex
@@ -288,6 +289,11 @@ def _solve(
             attempts.append(f"{name}:crashed({type(exc).__name__})")
         if sol is not None:
             attempts.append(f"{name}:{sol.status}")
+            if name == "IPM" and sol.status not in ("optimal", "inaccurate", "infeasible"):
+                proof = _phase_one(p, region_vertices, deadline - time.perf_counter())
+                attempts.append(f"IPM:phase_one:{'infeasible' if proof else 'undecided'}")
+                if proof:
+                    sol = replace(sol, status="infeasible", info=proof)
             if sol.status == "infeasible":
                 why = f"; {sol.info}" if sol.info else ""
                 raise InfeasibleError(
@@ -342,6 +348,40 @@ def _solve(
         opts = {"eps_abs": 1e-9, "eps_rel": 1e-9} if name == "SCS" else None
     raise SolverError(
         f"no verified solution for {p.describe()}: {last_err}", attempts=tuple(attempts)
+    )
+
+
+def _phase_one(p: _Problem, region_vertices: str, time_limit: float) -> str:
+    """A proof of infeasibility from the IPM on the phase-one program, or "".
+
+    With s* = min_x max_b λ_max(F_b(x)) (:func:`rbctrl._program.build_program`,
+    ``phase_one=True``) and the IPM's final X, weak duality gives, for every x with all
+    F_b(x) ⪯ 0 and ‖x‖ ≤ R = :data:`rbctrl._ipm.INFEASIBLE_RADIUS` (so the phase-one point
+    (x, s ∈ [−1, 0]) has norm ≤ R + 1), :math:`0 \\ge s \\ge -⟨C, X⟩ - (R + 1)‖b - 𝒜(X)‖`;
+    a positive right-hand side is a contradiction.
+    """
+    prog, c = build_program(
+        p.vertices,
+        p.region,
+        p.C,
+        p.D,
+        p.k_bound,
+        p.s_w,
+        region_vertices,
+        REGION_MARGIN,
+        phase_one=True,
+    )
+    if time_limit <= 0:
+        return ""
+    sol = _sdp.solve(prog, c, "IPM", None, time_limit=time_limit)
+    if sol.status != "optimal":
+        return ""
+    bound = -sol.extra["primal_obj"] - (INFEASIBLE_RADIUS + 1.0) * sol.extra["primal_res"]
+    if bound <= 0:
+        return ""
+    return (
+        f"phase one: every |x| <= {INFEASIBLE_RADIUS:.0e} leaves some LMI block with "
+        f"largest eigenvalue >= {bound:.2e} > 0"
     )
 
 

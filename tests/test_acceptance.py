@@ -221,3 +221,29 @@ def test_infeasible_seven_joint_request_fails_in_bounded_time():
     with pytest.raises(InfeasibleError):
         synthesize(synthetic_vertices(7, 16, seed=7), region=PoleRegion(alpha=10.0), k_bound=1.0)
     assert time.perf_counter() - t0 <= 30.0
+
+
+@pytest.mark.parametrize(("alpha", "k_bound", "infeasible"), [(20.0, 1e3, True), (5.0, 1e3, False)])
+def test_phase_one_separates_feasible_from_infeasible(alpha, k_bound, infeasible):
+    """The phase-one optimum s* = min_x max_b λ_max(F_b(x)) is > 0 exactly where Clarabel
+    finds the RR program infeasible, and −1 (its floor) where Clarabel solves it."""
+    from rbctrl._program import build_program
+    from rbctrl.synthesis import _phase_one, _Problem
+    from rbctrl.weights import Weights
+
+    vs = rr_box_vertices()
+    region = PoleRegion(alpha=alpha, radius=100.0)
+    C, D = Weights().matrices(2)
+    s_w = max(float(np.abs(v.B1).max()) for v in vs)
+    prog, c = build_program(vs, region, C, D, k_bound, s_w, "all", 1e-6, phase_one=True)
+    sol = _sdp.solve(prog, c, "IPM")
+    s_star = sol.x[prog.offsets["s"][0]]
+    problem = _Problem(tuple(vs), region, Weights(), "robust", k_bound, C, D, s_w)
+    proof = _phase_one(problem, "all", 10.0)
+    if infeasible:
+        assert sol.status == "optimal" and s_star > 1e-5 and "phase one" in proof
+        with pytest.raises(InfeasibleError):
+            synthesize(vs, region=region, k_bound=k_bound, solver="CLARABEL", fallback=False)
+    else:
+        assert s_star == pytest.approx(-1.0, abs=1e-6) and proof == ""
+        synthesize(vs, region=region, k_bound=k_bound, solver="CLARABEL", fallback=False)

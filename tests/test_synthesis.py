@@ -116,9 +116,11 @@ def test_inaccurate_solution_is_refused_or_replaced():
 
 
 def test_ipm_failure_falls_back_to_clarabel():
-    """The default IPM stopped after 2 iterations is refused and Clarabel's answer returned."""
+    """The default IPM stopped after 2 iterations is refused, its phase one finds the program
+    feasible (no proof of infeasibility), and Clarabel's answer is returned."""
     res = synthesize(PAPER_VERTICES, solver_options={"max_iter": 2})
-    assert res.attempts == ("IPM:max_iter", "CLARABEL:optimal") and res.solver == "CLARABEL"
+    assert res.attempts == ("IPM:max_iter", "IPM:phase_one:undecided", "CLARABEL:optimal")
+    assert res.solver == "CLARABEL"
     assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
 
 
