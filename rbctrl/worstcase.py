@@ -77,11 +77,13 @@ class WorstCase:
 
     def describe(self) -> str:
         """One line of plain text."""
-        where = "" if self.inside is None else (" inside" if self.inside else " OUTSIDE")
+        where = ""
+        if self.inside is not None:
+            where = "; plant " + ("inside" if self.inside else "OUTSIDE") + " the polytope"
         return (
             f"worst case over xi in [-{self.k_sigma:g}, {self.k_sigma:g}] sigma and the state box: "
             f"||T_zw||_inf = {self.norm:.4g} = {100 * self.ratio:.4g} % of gamma "
-            f"({self.evaluations} evaluations; plant{where} the polytope)"
+            f"({self.evaluations} evaluations{where})"
         )
 
     def to_dict(self) -> dict:

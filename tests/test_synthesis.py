@@ -1,6 +1,7 @@
 """Tests of rbctrl.synthesis: Eq. (35) with pole regions, verified independently."""
 
 import json
+import warnings
 
 import control
 import numpy as np
@@ -43,7 +44,8 @@ def test_lmi_gamma_matches_hinfsyn():
     """On one vertex without a region the LMI γ equals hinfsyn's (SB10AD) with y = x + 1e-4 v."""
     v = PAPER_VERTICES[0]
     w = Weights()
-    res = synthesize([v], region=None, weights=w)
+    with pytest.warns(GainBlowupWarning):  # no region: the gain is large (2.6e5)
+        res = synthesize([v], region=None, weights=w)
     C1, D12 = w.matrices(2)
     B = np.hstack([v.B1, np.zeros((4, 4)), v.B])
     C = np.vstack([C1, np.eye(4)])
@@ -136,8 +138,10 @@ def test_ipm_failure_falls_back_to_clarabel():
 def test_ipm_agrees_with_clarabel(n, n_vertices, seed, kwargs):
     """rbctrl's interior-point method reaches Clarabel's γ (regions, sector, gain bound)."""
     vs = synthetic_vertices(n, n_vertices, seed=seed)
-    a = synthesize(vs, solver="CLARABEL", fallback=False, **kwargs)
-    b = synthesize(vs, solver="IPM", fallback=False, **kwargs)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GainBlowupWarning)  # region=None: gains above 1e4
+        a = synthesize(vs, solver="CLARABEL", fallback=False, **kwargs)
+        b = synthesize(vs, solver="IPM", fallback=False, **kwargs)
     assert b.status == "optimal" and b.iterations <= 40
     assert b.gamma == pytest.approx(a.gamma, rel=1e-5)
 

@@ -51,4 +51,5 @@ def test_weak_gain_exceeds_gamma(rr, rr_setup):
     spec, _, res = rr_setup
     wc = worst_case(rr, spec, pd_gain(2), res.gamma, n_start=40, maxiter=5, seed=0)
     assert wc.ratio > 1.0 and wc.norm >= wc.start_norm
-    assert "of gamma" in wc.describe() and wc.to_dict()["ratio"] > 1.0
+    assert "of gamma" in wc.describe() and "polytope" not in wc.describe()
+    assert wc.to_dict()["ratio"] > 1.0
