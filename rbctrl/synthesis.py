@@ -62,8 +62,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from rbctrl import _sdp
-from rbctrl._ipm import INFEASIBLE_RADIUS
-from rbctrl._program import build_program, certified_mu
+from rbctrl._acceptance import accept_answer, prove_infeasible
+from rbctrl._program import build_program
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope import Vertex
 from rbctrl.regions import PoleRegion
@@ -104,7 +104,8 @@ REGION_MARGIN = 1e-6
 #: every vertex instead.
 REGION_RTOL = 1e-3
 #: Largest normalised margin of a region or gain-bound block of an accepted answer (the
-#: H∞ blocks must be strictly negative definite, see :func:`_accept`).
+#: H∞ blocks must be strictly negative definite, see
+#: :func:`rbctrl._acceptance.accept_answer`).
 LMI_TOL = 1e-7
 #: Largest relative raise of μ that turns a solver's answer into a verified one.
 MU_REPAIR_RTOL = 1e-2
@@ -182,12 +183,15 @@ def synthesize(
     :math:`s_w\\sqrt{μ}` for a μ at which every vertex's H∞ block of Eq. (35) has a
     negative largest eigenvalue (``eigvalsh``) with the returned W̃, Z̃ — the solver's μ,
     raised when needed by at most :data:`MU_REPAIR_RTOL` (``attempts`` then notes
-    "mu_raised") — and every other block passes its margin (:func:`_accept`). Then
+    "mu_raised") — and every other block passes its margin
+    (:func:`rbctrl._acceptance.accept_answer`). Then
     :func:`~rbctrl.synthesis_result.certify_solution` checks the independent H∞ norm of
     every vertex (≤ γ(1 + 1e-4)) and every vertex's closed-loop poles against the region.
     A solution failing a check, or whose K = Z̃W̃⁻¹ cannot be formed (singular W̃), or a
     back-end that crashes, counts as a failed attempt and the next solver is tried.
-    The default IPM detects infeasibility itself (Farkas certificate, :func:`rbctrl._ipm.ipm`).
+    The default IPM detects infeasibility itself (Farkas certificate, :func:`rbctrl._ipm.ipm`,
+    or when it does not converge the phase-one program of
+    :func:`rbctrl._acceptance.prove_infeasible`).
 
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
@@ -267,7 +271,8 @@ def _solve(
     deadline: float = np.inf,
 ) -> SynthesisResult:
     """Build the program once; try ``solver``, then its :data:`FALLBACK` chain, until an
-    answer passes :func:`_accept` and :func:`~rbctrl.synthesis_result.certify_solution`
+    answer passes :func:`rbctrl._acceptance.accept_answer` and
+    :func:`~rbctrl.synthesis_result.certify_solution`
     (``attempts`` grows by one entry per back-end called, crashes included), or the
     ``deadline`` (a :func:`time.perf_counter` value) passes."""
     t0 = time.perf_counter()
@@ -290,7 +295,17 @@ def _solve(
         if sol is not None:
             attempts.append(f"{name}:{sol.status}")
             if name == "IPM" and sol.status not in ("optimal", "inaccurate", "infeasible"):
-                proof = _phase_one(p, region_vertices, deadline - time.perf_counter())
+                proof = prove_infeasible(
+                    p.vertices,
+                    p.region,
+                    p.C,
+                    p.D,
+                    p.k_bound,
+                    p.s_w,
+                    region_vertices,
+                    REGION_MARGIN,
+                    deadline - time.perf_counter(),
+                )
                 attempts.append(f"IPM:phase_one:{'infeasible' if proof else 'undecided'}")
                 if proof:
                     sol = replace(sol, status="infeasible", info=proof)
@@ -303,7 +318,9 @@ def _solve(
                     k_bound=p.k_bound,
                     attempts=tuple(attempts),
                 )
-            x, margin, why = _accept(prog, sol, p)
+            x, margin, why = accept_answer(
+                prog, sol, p.mode, p.vertices[0].n, LMI_TOL, MU_REPAIR_RTOL
+            )
             if x is None:
                 last_err = f"{name}: {why}"
                 if sol.status in ("optimal", "inaccurate"):
@@ -349,71 +366,3 @@ def _solve(
     raise SolverError(
         f"no verified solution for {p.describe()}: {last_err}", attempts=tuple(attempts)
     )
-
-
-def _phase_one(p: _Problem, region_vertices: str, time_limit: float) -> str:
-    """A proof of infeasibility from the IPM on the phase-one program, or "".
-
-    With s* = min_x max_b λ_max(F_b(x)) (:func:`rbctrl._program.build_program`,
-    ``phase_one=True``) and the IPM's final X, weak duality gives, for every x with all
-    F_b(x) ⪯ 0 and ‖x‖ ≤ R = :data:`rbctrl._ipm.INFEASIBLE_RADIUS` (so the phase-one point
-    (x, s ∈ [−1, 0]) has norm ≤ R + 1), :math:`0 \\ge s \\ge -⟨C, X⟩ - (R + 1)‖b - 𝒜(X)‖`;
-    a positive right-hand side is a contradiction.
-    """
-    prog, c = build_program(
-        p.vertices,
-        p.region,
-        p.C,
-        p.D,
-        p.k_bound,
-        p.s_w,
-        region_vertices,
-        REGION_MARGIN,
-        phase_one=True,
-    )
-    if time_limit <= 0:
-        return ""
-    sol = _sdp.solve(prog, c, "IPM", None, time_limit=time_limit)
-    if sol.status != "optimal":
-        return ""
-    bound = -sol.extra["primal_obj"] - (INFEASIBLE_RADIUS + 1.0) * sol.extra["primal_res"]
-    if bound <= 0:
-        return ""
-    return (
-        f"phase one: every |x| <= {INFEASIBLE_RADIUS:.0e} leaves some LMI block with "
-        f"largest eigenvalue >= {bound:.2e} > 0"
-    )
-
-
-def _accept(prog, sol, p: _Problem) -> tuple[np.ndarray | None, float, str]:
-    """The answer of ``sol`` that the LMIs provably hold at, or None and the reason.
-
-    Whatever the status, μ is raised to :func:`rbctrl._program.certified_mu` (every
-    "hinf" block then has a negative largest eigenvalue and W̃ ≻ 0); the other blocks
-    (region, gain bound) must have a normalised margin ≤ :data:`LMI_TOL` — they are
-    tightened by :data:`REGION_MARGIN` and the poles are checked independently. In
-    robust mode only "optimal" and "inaccurate" answers qualify and μ may rise by at
-    most :data:`MU_REPAIR_RTOL` (a larger raise is a poor answer, not round-off).
-
-    Returns:
-        (x, largest normalised block margin, note): note is "mu_raised=…" when μ was
-        raised, else ""; x is ``sol.x`` itself when unchanged.
-    """
-    if p.mode != "paper" and sol.status not in ("optimal", "inaccurate"):
-        return None, np.inf, f"returned status {sol.raw_status!r}"
-    if not np.all(np.isfinite(sol.x)):
-        return None, np.inf, "returned non-finite values"
-    mu, rise = certified_mu(prog, sol.x, 2 * p.vertices[0].n)
-    if not np.isfinite(mu):
-        return None, np.inf, "no μ satisfies the H∞ blocks with its W̃, Z̃ (W̃ ⊁ 0 or P ⊀ 0)"
-    if p.mode != "paper" and rise > MU_REPAIR_RTOL:
-        return None, np.inf, f"its μ violates the H∞ blocks (needs +{rise:.2e} relative)"
-    x = sol.x
-    if rise > 0:
-        x = sol.x.copy()
-        x[prog.offsets["mu"][0]] = mu
-    margins = _sdp.block_margins(prog, x)
-    other = [m for m, lab in zip(margins, prog.labels) if not lab.startswith(("hinf[", "W>0"))]
-    if other and max(other) > LMI_TOL:
-        return None, np.inf, f"LMI margin {max(other):.2e} > {LMI_TOL:g} (region/gain bound)"
-    return x, float(margins.max()), (f"mu_raised={rise:.2e}" if rise > 0 else "")

@@ -227,8 +227,8 @@ def test_infeasible_seven_joint_request_fails_in_bounded_time():
 def test_phase_one_separates_feasible_from_infeasible(alpha, k_bound, infeasible):
     """The phase-one optimum s* = min_x max_b λ_max(F_b(x)) is > 0 exactly where Clarabel
     finds the RR program infeasible, and −1 (its floor) where Clarabel solves it."""
+    from rbctrl._acceptance import prove_infeasible
     from rbctrl._program import build_program
-    from rbctrl.synthesis import _phase_one, _Problem
     from rbctrl.weights import Weights
 
     vs = rr_box_vertices()
@@ -238,8 +238,7 @@ def test_phase_one_separates_feasible_from_infeasible(alpha, k_bound, infeasible
     prog, c = build_program(vs, region, C, D, k_bound, s_w, "all", 1e-6, phase_one=True)
     sol = _sdp.solve(prog, c, "IPM")
     s_star = sol.x[prog.offsets["s"][0]]
-    problem = _Problem(tuple(vs), region, Weights(), "robust", k_bound, C, D, s_w)
-    proof = _phase_one(problem, "all", 10.0)
+    proof = prove_infeasible(vs, region, C, D, k_bound, s_w, "all", 1e-6, 10.0)
     if infeasible:
         assert sol.status == "optimal" and s_star > 1e-5 and "phase one" in proof
         with pytest.raises(InfeasibleError):
