@@ -47,10 +47,20 @@ from rbctrl.polytope.coverage import coverage
 from rbctrl.simulation.inverse_kinematics import circle_trajectory
 from rbctrl.simulation.simulator import SensorNoise, SimulationResult, StepDisturbance, simulate
 from rbctrl.simulation.trajectories import Circle, Hold, JointStep, Quintic, Tabulated
+from rbctrl.synthesis.certificate import (
+    PolytopeCertificate,
+    SampledCertificate,
+    ScenarioCertificate,
+    polytope_certificate,
+    sampled_certificate,
+    scenario_certificate,
+)
 from rbctrl.synthesis.cutting_plane import CutSynthesisResult, lmi_violations, synthesize_with_cuts
 from rbctrl.synthesis.lmi import GainBlowupWarning, SynthesisResult, Weights, synthesize
 from rbctrl.synthesis.regions import PoleRegion, region_violation
+from rbctrl.synthesis.sampled_data import SampledDataCheck, SampledDataWarning, check_sampled_data
 from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
+from rbctrl.synthesis.worstcase import WorstCase, worst_case
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
@@ -83,11 +93,16 @@ __all__ = [
     "PAPER_K",
     "PoleRegion",
     "Polytope",
+    "PolytopeCertificate",
     "PolytopeError",
     "Quintic",
     "RbctrlError",
     "Robot",
     "SampleCheck",
+    "SampledCertificate",
+    "SampledDataCheck",
+    "SampledDataWarning",
+    "ScenarioCertificate",
     "SensorNoise",
     "SimulationError",
     "SimulationResult",
@@ -106,9 +121,11 @@ __all__ = [
     "UrdfReport",
     "Vertex",
     "Weights",
+    "WorstCase",
     "__version__",
     "build_lmi_model",
     "build_polytope",
+    "check_sampled_data",
     "check_samples",
     "circle_trajectory",
     "claims",
@@ -127,6 +144,7 @@ __all__ = [
     "load_spec",
     "model_result",
     "pd_gain",
+    "polytope_certificate",
     "region_violation",
     "render_html",
     "run_animate",
@@ -138,10 +156,13 @@ __all__ = [
     "run_step",
     "run_uncertainty",
     "sample_error_models",
+    "sampled_certificate",
+    "scenario_certificate",
     "simulate",
     "synthesize",
     "synthesize_with_cuts",
     "validate_urdf",
+    "worst_case",
 ]
 
 # Exports whose modules import cvxpy or yourdfpy (about 1 s each) load on first use (PEP 562).

@@ -34,8 +34,10 @@ import numpy as np
 
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.synthesis import _sdp
+from rbctrl.synthesis._acceptance import accept_answer
 from rbctrl.synthesis._program import build_program, region_Bs
-from rbctrl.synthesis.lmi import DEFAULT_REGION, LMI_TOL, REGION_MARGIN, _check_vertices
+from rbctrl.synthesis.problem import DEFAULT_REGION, LMI_TOL, MU_REPAIR_RTOL, REGION_MARGIN
+from rbctrl.synthesis.problem import check_vertices as _check_vertices
 from rbctrl.synthesis.regions import PoleRegion
 from rbctrl.synthesis.result import SynthesisResult, certify_solution
 from rbctrl.synthesis.weights import DEFAULT_WEIGHTS, Weights
@@ -112,18 +114,17 @@ def _model(vertices, region, C, D, k_bound, region_vertices, margin) -> dict:
     W = cp.Variable((N, N), symmetric=True, name="W")
     Z = cp.Variable((n, N), name="Z")
     mu = cp.Variable(name="mu")
-    A = vertices[0].A  # the error model's A is common to all vertices (Eq. (21))
     cons: list[tuple[str, object]] = [("W>0", W >> 0)]
     zero = np.zeros((n, p))
     for i, v in enumerate(vertices):
-        Q = A @ W + W @ A.T - v.B @ Z - Z.T @ v.B.T
+        Q = v.A @ W + W @ v.A.T - v.B @ Z - Z.T @ v.B.T  # each vertex's own A_i
         G = (C @ W - D @ Z).T  # W Cᵀ − Zᵀ Dᵀ: z = (C − DK) x
         F = cp.bmat([[Q,      v.B1,             G],
                      [v.B1.T, -mu * np.eye(n),  zero],
                      [G.T,    zero.T,           -np.eye(p)]])  # fmt: skip
         cons.append((f"hinf[{i}]", _sym(F) << 0))  # Eq. (35)
     if region is not None:
-        for i, B in enumerate(region_Bs(vertices, region_vertices)):
+        for i, (A, B) in enumerate(region_Bs(vertices, region_vertices)):
             AW = A @ W - B @ Z  # A_cl W
             for j, (L, M) in enumerate(region.characteristic(margin)):
                 m = L.shape[0]
@@ -241,9 +242,10 @@ def _solution(problem, prog, parts, s_w, name, elapsed) -> _sdp.SdpSolution:
 def model_result(model: LmiModel, *, lmi_tol: float | None = None) -> SynthesisResult:
     """The verified design of a solved :class:`LmiModel`, as :func:`synthesize` returns it.
 
-    The answer is accepted as by the default path: status "optimal", or "inaccurate" with
-    every base LMI block's normalised largest eigenvalue ≤ ``lmi_tol``
-    (default :data:`rbctrl.synthesis.lmi.LMI_TOL`); then the gain K = ZW⁻¹ (Eq. (36)) is checked
+    The answer is accepted as by the default path
+    (:func:`rbctrl.synthesis._acceptance.accept_answer`): μ raised, if needed, to one at which
+    every H∞ block holds with the returned W, Z, every other base block within ``lmi_tol``
+    (default :data:`rbctrl.synthesis.problem.LMI_TOL`); then the gain K = ZW⁻¹ (Eq. (36)) is checked
     independently (H∞ norm of every vertex ≤ γ(1 + 1e-4), poles in the region). Added
     constraints are the solver's business; the base program is re-checked here.
 
@@ -271,18 +273,11 @@ def model_result(model: LmiModel, *, lmi_tol: float | None = None) -> SynthesisR
             weights=model.weights,
             k_bound=model.k_bound,
         )
-    finite = bool(np.all(np.isfinite(sol.x)))
-    margin = float(_sdp.block_margins(prog, sol.x).max()) if finite else np.inf
-    ok = sol.status == "optimal" or (sol.status == "inaccurate" and margin <= tol)
-    if model.mode == "paper":
-        ok = ok or finite
-    if not ok:
-        raise SolverError(
-            f"cvxpy returned status {sol.raw_status!r}, LMI margin {margin:.2e}",
-            attempts=(f"{sol.solver}:{sol.status}",),
-        )
+    x, margin, why = accept_answer(prog, sol, model.mode, model.vertices[0].n, tol, MU_REPAIR_RTOL)
+    if x is None:
+        raise SolverError(f"cvxpy {why}", attempts=(f"{sol.solver}:{sol.status}:refused",))
     res = certify_solution(
-        prog, sol.x, model.vertices, region=model.region, C=C, D=D, s_w=model.s_w,
+        prog, x, model.vertices, region=model.region, C=C, D=D, s_w=model.s_w,
         mode=model.mode, margin=margin,
         region_rtol=1e-6 if model.region_vertices == "all" else np.inf,
     )  # fmt: skip

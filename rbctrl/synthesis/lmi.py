@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import replace
 
 import numpy as np
 
@@ -43,7 +43,19 @@ from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.polytope.build import Vertex
 from rbctrl.synthesis import _sdp
+from rbctrl.synthesis._acceptance import accept_answer, prove_infeasible
 from rbctrl.synthesis._program import build_program
+from rbctrl.synthesis.problem import (
+    DEFAULT_REGION,
+    FALLBACK,
+    LMI_TOL,
+    MU_REPAIR_RTOL,
+    REGION_MARGIN,
+    REGION_RTOL,
+    TIME_LIMIT,
+)
+from rbctrl.synthesis.problem import Problem as _Problem
+from rbctrl.synthesis.problem import check_vertices as _check_vertices
 from rbctrl.synthesis.regions import PoleRegion
 from rbctrl.synthesis.result import (
     BLOWUP_GAIN,
@@ -59,60 +71,15 @@ __all__ = [
     "DEFAULT_WEIGHTS",
     "FALLBACK",
     "LMI_TOL",
+    "MU_REPAIR_RTOL",
     "REGION_MARGIN",
     "REGION_RTOL",
+    "TIME_LIMIT",
     "GainBlowupWarning",
     "SynthesisResult",
     "Weights",
     "synthesize",
 ]
-
-#: Margin by which the region LMIs are tightened (keeps the poles strictly inside).
-REGION_MARGIN = 1e-6
-#: With ``region_vertices="nominal"``, vertex poles may leave the region by this much
-#: (relative, :func:`rbctrl.synthesis.regions.region_violation`) before the region is
-#: imposed at every vertex instead.
-REGION_RTOL = 1e-3
-#: Largest LMI margin at which an "inaccurate" solver answer is still accepted.
-LMI_TOL = 1e-7
-#: The next solver to try when one fails (``fallback=True``).
-FALLBACK = {"IPM": "CLARABEL", "CLARABEL": "SCS", "SCS": None}
-
-#: Re s < −1, |s| < 100 [rad/s] (see the module docstring).
-DEFAULT_REGION = PoleRegion()
-
-
-@dataclass(frozen=True)
-class _Problem:
-    """What :func:`synthesize` was asked, checked: z = Cx + Du and the scaling s_w of B1."""
-
-    vertices: tuple[Vertex, ...]
-    region: PoleRegion | None
-    weights: Weights
-    mode: str
-    k_bound: float | None
-    C: np.ndarray
-    D: np.ndarray
-    s_w: float
-
-    def describe(self) -> str:
-        return f"region={self.region}, weights={self.weights}, k_bound={self.k_bound}"
-
-
-def _check_vertices(vertices) -> tuple[Vertex, ...]:
-    vs = tuple(vertices)
-    if not vs:
-        raise InvalidInputError("at least one vertex is required", value=0)
-    n = vs[0].n
-    for i, v in enumerate(vs):
-        shapes = (np.shape(v.A), np.shape(v.B), np.shape(v.B1))
-        if shapes != ((2 * n, 2 * n), (2 * n, n), (2 * n, n)):
-            raise InvalidInputError(
-                f"vertex {i}: inconsistent shapes {shapes} for n={n}", value=shapes
-            )
-        if not all(np.all(np.isfinite(m)) for m in (v.A, v.B, v.B1)):
-            raise InvalidInputError(f"vertex {i}: non-finite entries", value=i)
-    return vs
 
 
 @single_blas_thread
@@ -127,15 +94,23 @@ def synthesize(
     k_bound: float | None = None,
     fallback: bool = True,
     region_vertices: str = "all",
+    time_limit: float = TIME_LIMIT,
 ) -> SynthesisResult:
     """Minimise γ over the polytope, Eq. (35) with regions; return the verified design.
 
-    Whatever the solver, the answer is re-checked
-    (:func:`~rbctrl.synthesis.result.certify_solution`): every LMI block's largest eigenvalue
-    (``lmi_margin``), the independent H∞ norm of every vertex (≤ γ(1 + 1e-4)) and every
-    vertex's closed-loop poles against the region; a solution failing a check, or whose
-    K = Z̃W̃⁻¹ cannot be formed (singular W̃), counts as a failed attempt and the next solver
-    is tried.
+    Whatever the solver and its status, acceptance is verification: the reported γ is
+    :math:`s_w\\sqrt{μ}` for a μ at which every vertex's H∞ block of Eq. (35) has a
+    negative largest eigenvalue (``eigvalsh``) with the returned W̃, Z̃ — the solver's μ,
+    raised when needed by at most :data:`MU_REPAIR_RTOL` (``attempts`` then notes
+    "mu_raised") — and every other block passes its margin
+    (:func:`rbctrl.synthesis._acceptance.accept_answer`). Then
+    :func:`~rbctrl.synthesis.result.certify_solution` checks the independent H∞ norm of
+    every vertex (≤ γ(1 + 1e-4)) and every vertex's closed-loop poles against the region.
+    A solution failing a check, or whose K = Z̃W̃⁻¹ cannot be formed (singular W̃), or a
+    back-end that crashes, counts as a failed attempt and the next solver is tried.
+    The default IPM detects infeasibility itself (Farkas certificate,
+    :func:`rbctrl.synthesis._ipm.ipm`, or when it does not converge the phase-one program of
+    :func:`rbctrl.synthesis._acceptance.prove_infeasible`).
 
     Args:
         vertices: Vertices (A, B_i, B1_i) of Eq. (21).
@@ -148,7 +123,8 @@ def synthesize(
             "SCS", or "cvxpy" / "cvxpy:NAME": the open model of
             :mod:`rbctrl.synthesis.cvxpy_model` solved by cvxpy with solver NAME (default
             Clarabel), ``solver_options`` going to ``Problem.solve``; no fallback after it.
-        solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``).
+        solver_options: Passed to the first solver only (e.g. ``{"max_iter": 3}``); an
+            option that solver does not have raises InvalidInputError.
         k_bound: Optional bound κ on the spectral norm ‖K‖₂ (conservative: via W̃ ⪰ tI and
             ‖Z̃‖₂ ≤ κt).
         fallback: Retry with the next solver (IPM → Clarabel → SCS with eps 1e-9) on failure.
@@ -159,10 +135,17 @@ def synthesize(
             poles afterwards: a pole outside by at most :data:`REGION_RTOL` (relative) is
             accepted and reported in ``region_violation``; beyond that the program is
             re-solved with "all". The H∞ certificate is at every vertex in both cases.
+        time_limit: Wall-time cap [s] of the whole chain (every back-end gets what is
+            left; a back-end skipped for lack of time is recorded in ``attempts``).
+
+    Every vertex's own A_i, B_i, B1_i enter the program (Eq. (35) is affine in (A, B)).
 
     Raises:
-        InfeasibleError: The LMIs have no solution for this region, weights and bound.
-        SolverError: No solver returned a solution that passes the re-checks.
+        InfeasibleError: The LMIs have no solution for this region, weights and bound
+            (``region``, ``weights``, ``k_bound`` and ``attempts`` attached).
+        SolverError: No solver returned a solution that passes the re-checks within
+            ``time_limit`` (``attempts`` attached).
+        InvalidInputError: Bad vertices, mode, solver name or solver option.
     """
     vs = _check_vertices(vertices)
     if mode == "paper":
@@ -176,27 +159,43 @@ def synthesize(
         )
     if solver == "auto":
         solver = "CLARABEL" if mode == "paper" else "IPM"
+    try:
+        if not _is_cvxpy(solver):
+            _sdp.check_options(solver, solver_options)
+    except ValueError as exc:
+        raise InvalidInputError(str(exc), value=solver) from exc
+    if not time_limit > 0:
+        raise InvalidInputError(f"time_limit must be > 0 [s], got {time_limit}", value=time_limit)
+    deadline = time.perf_counter() + float(time_limit)
     C, D = weights.matrices(vs[0].n)
     s_w = max(float(np.abs(v.B1).max()) for v in vs) or 1.0
     problem = _Problem(vs, region, weights, mode, k_bound, C, D, s_w)
     attempts: list[str] = []
     try:
-        return _solve(problem, region_vertices, solver, solver_options, fallback, attempts)
+        return _solve(
+            problem, region_vertices, solver, solver_options, fallback, attempts, deadline
+        )
     except _RegionMissed:
         attempts.append("region_vertices:nominal->all")
-        return _solve(problem, "all", solver, solver_options, fallback, attempts)
+        return _solve(problem, "all", solver, solver_options, fallback, attempts, deadline)
 
 
-def _backend(p: _Problem, region_vertices: str, prog, c, name: str, opts) -> _sdp.SdpSolution:
+def _is_cvxpy(name: str) -> bool:
+    return name.lower() == "cvxpy" or name.lower().startswith("cvxpy:")
+
+
+def _backend(
+    p: _Problem, region_vertices: str, prog, c, name: str, opts, time_limit: float
+) -> _sdp.SdpSolution:
     """One solver attempt: ``_sdp.solve``, or for "cvxpy[:SOLVER]" the open model of
     :mod:`rbctrl.synthesis.cvxpy_model` solved by cvxpy (default solver Clarabel), mapped
     onto ``prog``."""
-    if name.lower() == "cvxpy" or name.lower().startswith("cvxpy:"):
+    if _is_cvxpy(name):
         from rbctrl.synthesis import cvxpy_model
 
         cvx_name = name.partition(":")[2] or cvxpy_model.DEFAULT_CVXPY_SOLVER
         return cvxpy_model.solve_as_sdp(p, region_vertices, REGION_MARGIN, prog, cvx_name, opts)
-    return _sdp.solve(prog, c, name, opts)
+    return _sdp.solve(prog, c, name, opts, time_limit=time_limit)
 
 
 class _RegionMissed(Exception):
@@ -210,9 +209,13 @@ def _solve(
     options: dict | None,
     fallback: bool,
     attempts: list[str],
+    deadline: float = np.inf,
 ) -> SynthesisResult:
     """Build the program once; try ``solver``, then its :data:`FALLBACK` chain, until an
-    answer passes :func:`~rbctrl.synthesis.result.certify_solution` (``attempts`` grows)."""
+    answer passes :func:`rbctrl.synthesis._acceptance.accept_answer` and
+    :func:`~rbctrl.synthesis.result.certify_solution`
+    (``attempts`` grows by one entry per back-end called, crashes included), or the
+    ``deadline`` (a :func:`time.perf_counter` value) passes."""
     t0 = time.perf_counter()
     prog, c = build_program(
         p.vertices, p.region, p.C, p.D, p.k_bound, p.s_w, region_vertices, REGION_MARGIN
@@ -220,31 +223,56 @@ def _solve(
     compile_time = time.perf_counter() - t0
     name, opts, last_err = solver, options, None
     while name is not None:
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0:
+            attempts.append(f"{name}:skipped(time cap)")
+            last_err = "the time cap of the solver chain was reached"
+            break
         try:
-            sol = _backend(p, region_vertices, prog, c, name, opts)
-        except ValueError as exc:
-            raise InvalidInputError(str(exc), value=name) from exc
-        except Exception as exc:  # a back-end crash
+            sol = _backend(p, region_vertices, prog, c, name, opts, remaining)
+        except Exception as exc:  # a back-end crash: recorded, then the next back-end
             sol, last_err = None, f"{name} raised {exc!r}"
+            attempts.append(f"{name}:crashed({type(exc).__name__})")
         if sol is not None:
             attempts.append(f"{name}:{sol.status}")
+            if name == "IPM" and sol.status not in ("optimal", "inaccurate", "infeasible"):
+                proof = prove_infeasible(
+                    p.vertices,
+                    p.region,
+                    p.C,
+                    p.D,
+                    p.k_bound,
+                    p.s_w,
+                    region_vertices,
+                    REGION_MARGIN,
+                    deadline - time.perf_counter(),
+                )
+                attempts.append(f"IPM:phase_one:{'infeasible' if proof else 'undecided'}")
+                if proof:
+                    sol = replace(sol, status="infeasible", info=proof)
             if sol.status == "infeasible":
+                why = f"; {sol.info}" if sol.info else ""
                 raise InfeasibleError(
-                    f"LMIs infeasible for {p.describe()} ({name})",
+                    f"LMIs infeasible for {p.describe()} ({name}{why})",
                     region=p.region,
                     weights=p.weights,
                     k_bound=p.k_bound,
+                    attempts=tuple(attempts),
                 )
-            finite = bool(np.all(np.isfinite(sol.x)))
-            margin = float(_sdp.block_margins(prog, sol.x).max()) if finite else np.inf
-            ok = sol.status == "optimal" or (sol.status == "inaccurate" and margin <= LMI_TOL)
-            if p.mode == "paper":
-                ok = ok or finite
-            if ok:
+            x, margin, why = accept_answer(
+                prog, sol, p.mode, p.vertices[0].n, LMI_TOL, MU_REPAIR_RTOL
+            )
+            if x is None:
+                last_err = f"{name}: {why}"
+                if sol.status in ("optimal", "inaccurate"):
+                    attempts[-1] += ":refused"
+            else:
+                if x is not sol.x:
+                    attempts[-1] += f":{why}"
                 try:
                     res = certify_solution(
                         prog,
-                        sol.x,
+                        x,
                         p.vertices,
                         region=p.region,
                         C=p.C,
@@ -274,8 +302,6 @@ def _solve(
                         attempts=tuple(attempts),
                         region_vertices=region_vertices,
                     )
-            else:
-                last_err = f"{name} returned status {sol.raw_status!r}, LMI margin {margin:.2e}"
         name = FALLBACK.get(name) if fallback else None
         opts = {"eps_abs": 1e-9, "eps_rel": 1e-9} if name == "SCS" else None
     raise SolverError(

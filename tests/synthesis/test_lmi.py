@@ -1,6 +1,7 @@
 """Tests of rbctrl.synthesis.lmi: Eq. (35) with pole regions, verified independently."""
 
 import json
+import warnings
 
 import control
 import numpy as np
@@ -42,7 +43,8 @@ def test_lmi_gamma_matches_hinfsyn():
     """On one vertex without a region the LMI γ equals hinfsyn's (SB10AD) with y = x + 1e-4 v."""
     v = PAPER_VERTICES[0]
     w = Weights()
-    res = synthesize([v], region=None, weights=w)
+    with pytest.warns(GainBlowupWarning):  # no region: the gain is large (2.6e5)
+        res = synthesize([v], region=None, weights=w)
     C1, D12 = w.matrices(2)
     B = np.hstack([v.B1, np.zeros((4, 4)), v.B])
     C = np.vstack([C1, np.eye(4)])
@@ -115,9 +117,11 @@ def test_inaccurate_solution_is_refused_or_replaced():
 
 
 def test_ipm_failure_falls_back_to_clarabel():
-    """The default IPM stopped after 2 iterations is refused and Clarabel's answer returned."""
+    """The default IPM stopped after 2 iterations is refused, its phase one finds the program
+    feasible (no proof of infeasibility), and Clarabel's answer is returned."""
     res = synthesize(PAPER_VERTICES, solver_options={"max_iter": 2})
-    assert res.attempts == ("IPM:max_iter", "CLARABEL:optimal") and res.solver == "CLARABEL"
+    assert res.attempts == ("IPM:max_iter", "IPM:phase_one:undecided", "CLARABEL:optimal")
+    assert res.solver == "CLARABEL"
     assert res.hinf_norms.max() <= res.gamma * (1 + 1e-4)
 
 
@@ -133,8 +137,10 @@ def test_ipm_failure_falls_back_to_clarabel():
 def test_ipm_agrees_with_clarabel(n, n_vertices, seed, kwargs):
     """rbctrl's interior-point method reaches Clarabel's γ (regions, sector, gain bound)."""
     vs = synthetic_vertices(n, n_vertices, seed=seed)
-    a = synthesize(vs, solver="CLARABEL", fallback=False, **kwargs)
-    b = synthesize(vs, solver="IPM", fallback=False, **kwargs)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GainBlowupWarning)  # region=None: gains above 1e4
+        a = synthesize(vs, solver="CLARABEL", fallback=False, **kwargs)
+        b = synthesize(vs, solver="IPM", fallback=False, **kwargs)
     assert b.status == "optimal" and b.iterations <= 40
     assert b.gamma == pytest.approx(a.gamma, rel=1e-5)
 
@@ -178,10 +184,10 @@ def _singular_first_answer(monkeypatch):
     """Make the first solver call return W̃ = Z̃ = 0, μ = 1 with status "optimal"."""
     real, calls = _sdp.solve, []
 
-    def fake(prog, c, name, options=None):
+    def fake(prog, c, name, options=None, time_limit=np.inf):
         calls.append(name)
         if len(calls) > 1:
-            return real(prog, c, name, options)
+            return real(prog, c, name, options, time_limit)
         x = np.zeros(prog.nx)
         x[prog.offsets["mu"][0]] = 1.0
         return _sdp.SdpSolution(x, "optimal", name, 1, 0.0, "fake")
@@ -191,9 +197,9 @@ def _singular_first_answer(monkeypatch):
 
 @pytest.mark.parametrize("mode", ["robust", "paper"])
 def test_singular_w_is_a_solver_error(monkeypatch, mode):
-    """An answer with singular W̃ (no K = Z̃W̃⁻¹) is refused with SolverError, not LinAlgError."""
+    """An answer with singular W̃ (no K = Z̃W̃⁻¹, no μ) is a SolverError, not LinAlgError."""
     _singular_first_answer(monkeypatch)
-    with pytest.raises(SolverError, match="cannot be finished") as info:
+    with pytest.raises(SolverError, match="no μ satisfies") as info:
         synthesize(PAPER_VERTICES[:1], mode=mode, solver="CLARABEL", fallback=False)
     assert info.value.attempts == ("CLARABEL:optimal:refused",)
 
