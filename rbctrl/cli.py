@@ -25,7 +25,11 @@ EXAMPLES = {
     "  rbctrl design ur5 --alpha 2 --radius 200 --damping 0.5 --out ur5.json\n"
     "  rbctrl design rr_planar --paper --out paper.json",
     "simulate": "rbctrl simulate design.json --experiment all --out results/\n"
-    "  rbctrl simulate design.json --experiment montecarlo --plants 200 --out mc/",
+    "  rbctrl simulate design.json --experiment montecarlo --plants 200 --out mc/\n"
+    "  rbctrl simulate design.json --experiment montecarlo --plants 2000 \\\n"
+    "      --scheduler tcp://scheduler:8786 --out mc/",
+    "plants": "rbctrl plants design.json --n 20 --out plants/\n"
+    "  rbctrl plants design.json --n 5 --seed 3 --out plants/",
     "animate": "rbctrl animate results/ --out motion.html\n"
     "  rbctrl animate results/ --experiment montecarlo --out ghosts.html",
     "demo": "rbctrl demo\n  rbctrl demo --robot ur5 --quick --out ur5-out",
@@ -80,6 +84,17 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--noise", type=float, help="sensor noise std on q [rad]")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--quick", action="store_true", help="short horizons (tests)")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the Monte Carlo campaign on the Dask scheduler at ADDRESS (tcp://host:8786)",
+    )
+    p.add_argument("--out", type=Path, required=True, metavar="DIR")
+
+    p = add("plants", "Write Monte Carlo plants of a design as URDF files, with a manifest.")
+    p.add_argument("design", type=Path, help="design.json written by 'rbctrl design'")
+    p.add_argument("--n", type=int, default=20, help="number of plants")
+    p.add_argument("--seed", type=int, help="seed of the draws (default: the design's)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
 
     p = add("animate", "Replay simulation results as one offline HTML animation.")
@@ -163,19 +178,36 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
+    import contextlib
+
     from rbctrl.workflow.runner import run_simulate
 
-    run_simulate(
-        args.design,
-        experiment=args.experiment,
-        plants=args.plants,
-        noise=args.noise,
-        seed=args.seed,
-        quick=args.quick,
-        out=args.out,
-        verbose=True,
-    )
+    with contextlib.ExitStack() as stack:
+        executor = None
+        if args.scheduler:
+            from rbctrl.experiments.dask_cluster import dask_executor
+
+            executor = stack.enter_context(dask_executor(args.scheduler))
+        run_simulate(
+            args.design,
+            experiment=args.experiment,
+            plants=args.plants,
+            noise=args.noise,
+            seed=args.seed,
+            quick=args.quick,
+            out=args.out,
+            verbose=True,
+            executor=executor,
+        )
     print(f"wrote {args.out / 'results.json'} and {args.out / 'figures'}")
+    return 0
+
+
+def _plants(args) -> int:
+    from rbctrl.workflow.plant_export import export_design_plants
+
+    written = export_design_plants(args.design, args.n, args.out, seed=args.seed, progress=None)
+    print(f"wrote {len(written.urdfs)} plant URDFs and {written.manifest}")
     return 0
 
 
@@ -200,6 +232,7 @@ COMMANDS = {
     "uncertainty": _uncertainty,
     "design": _design,
     "simulate": _simulate,
+    "plants": _plants,
     "animate": _animate,
     "demo": _demo,
 }

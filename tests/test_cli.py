@@ -70,3 +70,48 @@ def test_hostile_urdf_from_the_shell(tmp_path):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
     assert "mass" in proc.stderr
+
+
+@pytest.mark.slow
+def test_simulate_on_a_dask_scheduler_equals_serial(quick_demo, tmp_path):
+    """`simulate --scheduler ADDRESS` runs the campaign on Dask with the serial results."""
+    distributed = pytest.importorskip("distributed")
+    out, status = quick_demo
+    assert status == 0
+    argv = ["simulate", str(out / "design.json"), "--experiment", "montecarlo"]
+    argv += ["--plants", "3", "--quick", "--seed", "4"]
+    assert main(argv + ["--out", str(tmp_path / "serial")]) == 0
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None
+    ) as cluster:
+        addr = cluster.scheduler_address
+        assert main(argv + ["--scheduler", addr, "--out", str(tmp_path / "dask")]) == 0
+    serial = json.loads((tmp_path / "serial" / "results.json").read_text())
+    dask = json.loads((tmp_path / "dask" / "results.json").read_text())
+    assert serial["experiments"] == dask["experiments"]
+
+
+def test_simulate_refuses_an_unreachable_scheduler(quick_demo, tmp_path, capsys):
+    """An address where no scheduler answers is one line on stderr and exit 2."""
+    pytest.importorskip("distributed")
+    out, _ = quick_demo
+    argv = ["simulate", str(out / "design.json"), "--experiment", "montecarlo", "--quick"]
+    argv += ["--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "127.0.0.1:9" in err[0]
+
+
+def test_plants_command_writes_urdfs_and_a_manifest(quick_demo, tmp_path, capsys):
+    """`rbctrl plants` writes N plant URDFs that load again, and a manifest naming the seed."""
+    from rbctrl.model.robot import Robot
+
+    out, _ = quick_demo
+    assert main(["plants", str(out / "design.json"), "--n", "3", "--seed", "7"]
+                + ["--out", str(tmp_path / "p")]) == 0  # fmt: skip
+    manifest = json.loads((tmp_path / "p" / "manifest.json").read_text())
+    assert manifest["seed"] == 7
+    urdfs = sorted((tmp_path / "p").glob("*.urdf"))
+    assert len(urdfs) >= 3
+    masses = {tuple(Robot.from_urdf(u).link_masses.values()) for u in urdfs[:3]}
+    assert len(masses) == 3  # three different draws
