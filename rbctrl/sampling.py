@@ -30,6 +30,7 @@ __all__ = [
     "draw_parameters",
     "draw_states",
     "link_dynamics",
+    "needs_body_parameters",
     "sample_error_models",
     "sample_error_models_naive",
 ]
@@ -48,7 +49,8 @@ class ErrorModelSamples:
         phi: φ = M⁻¹, shape (P, n, n) [1/(kg·m²)].
         q: Sampled configurations, shape (S, nq).
         v: Sampled velocities, shape (S, nv) [rad/s].
-        xi: Standard-normal draws of the parameters, shape (N, p).
+        xi: Draws of the parameters, shape (N, p) (standard normal, or U[−1, 1] for
+            uniform parameters; see :func:`draw_parameters`).
         seed: Seed of the draw.
     """
 
@@ -98,23 +100,38 @@ def _check_counts(n: int, s: int, nv: int) -> None:
 def draw_parameters(
     spec: UncertaintySpec, n: int, seed: int, *, truncate: float | None = None
 ) -> np.ndarray:
-    """Latin-Hypercube standard-normal draws ξ, shape (n, p) (inverse normal CDF).
+    """Latin-Hypercube draws ξ, shape (n, p): standard normal (inverse normal CDF) for
+    normal parameters, ξ = 2u − 1 ~ U[−1, 1] for uniform ones.
 
     Args:
-        truncate: If given, ξ follows the normal truncated to [−c, c]; c = 1 reads σ as
-            the paper's "maximum percentual standard deviation" (Eq. 15), which reproduces
-            its Table 2.
+        truncate: If given, ξ of every normal parameter follows the normal truncated to
+            [−c, c]; c = 1 reads σ as the paper's "maximum percentual standard deviation"
+            (Eq. 15), which reproduces its Table 2. A parameter's own ``truncate`` (e.g.
+            the payload mass, ±3σ) applies in any case (the smaller c wins).
     """
     p = len(spec.parameters)
     if p == 0:
         return np.zeros((n, 0))
     u = qmc.LatinHypercube(d=p, seed=np.random.default_rng([seed, 1])).random(n)
-    if truncate is None:
-        return norm.ppf(u)
-    if not np.isfinite(truncate) or truncate <= 0:
+    if truncate is not None and (not np.isfinite(truncate) or truncate <= 0):
         raise UncertaintyError(f"truncate must be > 0, got {truncate}", value=truncate)
-    lo, hi = norm.cdf(-truncate), norm.cdf(truncate)
-    return norm.ppf(lo + u * (hi - lo))
+    own = [getattr(par, "truncate", None) for par in spec.parameters]
+    uniform = [getattr(par, "distribution", "normal") == "uniform" for par in spec.parameters]
+    if truncate is None and not any(uniform) and all(c is None for c in own):
+        return norm.ppf(u)
+    xi = np.empty_like(u)
+    for k in range(p):
+        if uniform[k]:
+            xi[:, k] = 2.0 * u[:, k] - 1.0
+            continue
+        cs = [c for c in (truncate, own[k]) if c is not None]
+        if not cs:
+            xi[:, k] = norm.ppf(u[:, k])
+            continue
+        c = min(cs)
+        lo, hi = norm.cdf(-c), norm.cdf(c)
+        xi[:, k] = norm.ppf(lo + u[:, k] * (hi - lo))
+    return xi
 
 
 def draw_states(robot, spec: UncertaintySpec, s: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -138,14 +155,25 @@ def _factors(robot, spec: UncertaintySpec, xi: np.ndarray):
     coulomb = np.tile(robot.coulomb, (n, 1))
     joint_index = {j: robot.model.idx_vs[robot.model.getJointId(j)] for j in robot.joint_names}
     for col, par in enumerate(spec.parameters):
-        factor = 1.0 + par.sigma_percent / 100.0 * xi[:, col]
+        if par.kind not in ("mass", "damping", "friction") or par.target == "payload":
+            continue  # COM, inertia and payload: rbctrl.inertia_sampling
+        factor = par.factor(xi[:, col])
         if par.kind == "mass":
             scale[:, links.index(par.target)] *= factor
-        elif par.kind == "damping":
-            viscous[:, joint_index[par.target]] *= factor
+            continue
+        table = viscous if par.kind == "damping" else coulomb
+        if par.distribution == "uniform":
+            table[:, joint_index[par.target]] = par.value(xi[:, col])
         else:
-            coulomb[:, joint_index[par.target]] *= factor
+            table[:, joint_index[par.target]] *= factor
     return scale, viscous, coulomb
+
+
+def needs_body_parameters(spec: UncertaintySpec) -> bool:
+    """Does ``spec`` vary COMs, inertias or a payload (beyond link-mass scales)?"""
+    return spec.payload is not None or any(
+        p.kind not in ("mass", "damping", "friction") for p in spec.parameters
+    )
 
 
 def _draws(robot, spec, n_parameters, n_states, seed, truncate=None):
@@ -253,6 +281,13 @@ def sample_error_models(
     xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
         robot, spec, n_parameters, n_states, seed, truncate
     )
+    if needs_body_parameters(spec):
+        from .body_sampling import fill_error_models
+
+        fill_error_models(
+            robot, spec, xi, (scale, viscous, coulomb), q, v, (eta, lam, phi), progress
+        )
+        return _pack(eta, lam, phi, q, v, xi, seed)
     n, N = robot.nv, n_parameters
     chunk = max(1, min(n_states, 2_000_000 // max(1, N * n * n)))
     for start in range(0, n_states, chunk):
@@ -287,6 +322,11 @@ def sample_error_models_naive(
     xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
         robot, spec, n_parameters, n_states, seed
     )
+    if needs_body_parameters(spec):
+        from .body_sampling import fill_error_models_naive
+
+        fill_error_models_naive(robot, spec, xi, (scale, viscous, coulomb), q, v, (eta, lam, phi))
+        return _pack(eta, lam, phi, q, v, xi, seed)
     links = [lp.link for lp in robot.links]
     nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
     for k in range(n_parameters):

@@ -9,7 +9,19 @@ with σ_i given in percent as in Table 1. Parameters are named
 * ``<link>.mass``: scales the link's whole inertia (mass, first moment, rotational inertia),
   i.e. a mass uncertainty at a fixed centre of mass [kg];
 * ``<joint>.damping``: viscous friction coefficient [N·m·s/rad];
-* ``<joint>.friction``: Coulomb friction torque [N·m].
+* ``<joint>.friction``: Coulomb friction torque [N·m];
+* ``<link>.com``: offset of the link's centre of mass in the link frame [m], expanded into
+  ``<link>.com_x``, ``_y``, ``_z`` (mean 0);
+* ``<link>.inertia``: relative spread of the principal second moments of the link's mass
+  distribution about its COM, expanded into ``<link>.inertia_1``, ``_2``, ``_3`` (means
+  the identified moments [kg·m²]; see :mod:`rbctrl.inertia_sampling`);
+* a ``[payload]`` table: a rigid body attached to a frame (default the tip), mass [kg]
+  and COM [m] fixed or bounded (``payload.mass``, ``payload.com_x`` …), see
+  :mod:`rbctrl.payload`.
+
+Besides the normal of Eq. (15) (``sigma_percent``, or ``sigma`` in the parameter's unit),
+a parameter may be uniform on a bounded range (``range = [lo, hi]`` in its unit, or
+``range_percent = [lo, hi]`` of its mean): value = lo + (hi − lo)(ξ + 1)/2, ξ ~ U[−1, 1].
 
 The specification is read from TOML (see ``urdf/rr_planar.uncertainty.toml``)::
 
@@ -49,21 +61,51 @@ __all__ = [
 #: σ [%] given to every link mass and joint friction when no file is passed.
 DEFAULT_SIGMA_PERCENT = 1.0
 _KINDS = ("mass", "damping", "friction")
+_TABLES = ("parameters", "states", "payload")
 
 
 @dataclass(frozen=True)
 class UncertainParameter:
-    """One uncertain parameter k̂(1 + σ ξ) of Eq. (15).
+    """One uncertain parameter: k̂(1 + σ ξ) of Eq. (15), or uniform on [lo, hi].
 
     Attributes:
-        name: ``"<link>.mass"``, ``"<joint>.damping"`` or ``"<joint>.friction"``.
-        mean: Identified value k̂ (from the URDF).
-        sigma_percent: Standard deviation σ [% of k̂].
+        name: ``"<link>.mass"``, ``"<joint>.damping"``, ``"<joint>.friction"``,
+            ``"<link>.com_x"`` …, ``"<link>.inertia_1"`` …, ``"payload.mass"``,
+            ``"payload.com_x"`` … (see the module docstring for the units).
+        mean: Identified value k̂ (from the URDF); 0 for a COM offset; for the payload,
+            which the model does not know, the centre of its range.
+        sigma_percent: Standard deviation σ [% of k̂] of a relative normal (NaN otherwise).
+        distribution: ``"normal"`` or ``"uniform"``.
+        bounds: (lo, hi) of a uniform parameter, in its unit.
+        sigma: Standard deviation in the parameter's unit (normal with an absolute σ).
+        truncate: The normal's ξ is truncated to [−c, c] (None: not truncated).
     """
 
     name: str
     mean: float
     sigma_percent: float
+    distribution: str = "normal"
+    bounds: tuple[float, float] | None = None
+    sigma: float | None = None
+    truncate: float | None = None
+
+    def value(self, xi: np.ndarray) -> np.ndarray:
+        """The parameter's value at the draws ξ (normal ξ ~ N(0, 1), uniform ξ ~ U[−1, 1])."""
+        xi = np.asarray(xi, dtype=float)
+        if self.distribution == "uniform":
+            lo, hi = self.bounds
+            return lo + (hi - lo) * 0.5 * (xi + 1.0)
+        std = self.sigma if self.sigma is not None else abs(self.mean) * self.sigma_percent / 100
+        return self.mean + std * xi
+
+    def factor(self, xi: np.ndarray) -> np.ndarray:
+        """value / mean: 1 + σξ/100 for a relative normal (Eq. 15), 1 where the mean is 0."""
+        xi = np.asarray(xi, dtype=float)
+        if self.distribution == "normal" and self.sigma is None:
+            return 1.0 + self.sigma_percent / 100.0 * xi
+        if self.mean == 0.0:
+            return np.ones_like(xi)
+        return self.value(xi) / self.mean
 
     @property
     def target(self) -> str:
@@ -72,8 +114,25 @@ class UncertainParameter:
 
     @property
     def kind(self) -> str:
-        """``"mass"``, ``"damping"`` or ``"friction"``."""
+        """``"mass"``, ``"damping"``, ``"friction"``, ``"com_x"`` …, ``"inertia_1"`` …."""
         return self.name.rsplit(".", 1)[1]
+
+    def to_dict(self) -> dict:
+        """JSON-ready description (NaN σ as None; bounds and σ only where they apply)."""
+        out = {
+            "name": self.name,
+            "mean": self.mean,
+            "sigma_percent": None if np.isnan(self.sigma_percent) else self.sigma_percent,
+        }
+        if self.distribution != "normal":
+            out["distribution"] = self.distribution
+        if self.bounds is not None:
+            out["bounds"] = [float(b) for b in self.bounds]
+        if self.sigma is not None:
+            out["sigma"] = self.sigma
+        if self.truncate is not None:
+            out["truncate"] = self.truncate
+        return out
 
 
 @dataclass(frozen=True)
@@ -84,11 +143,13 @@ class UncertaintySpec:
         parameters: The uncertain parameters.
         q_range: Joint position box in tangent coordinates, shape (nv, 2) [rad].
         v_range: Joint velocity box, shape (nv, 2) [rad/s].
+        payload: The payload body (:class:`rbctrl.payload.PayloadSpec`), or None.
     """
 
     parameters: tuple[UncertainParameter, ...]
     q_range: np.ndarray
     v_range: np.ndarray
+    payload: object | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -97,13 +158,13 @@ class UncertaintySpec:
 
     def to_dict(self) -> dict:
         """JSON-ready description (the ``uncertainty`` block of design.json)."""
-        return {
-            "parameters": [
-                {"name": p.name, "mean": p.mean, "sigma_percent": p.sigma_percent}
-                for p in self.parameters
-            ],
+        out = {
+            "parameters": [p.to_dict() for p in self.parameters],
             "state_ranges": {"q": self.q_range.tolist(), "v": self.v_range.tolist()},
         }
+        if self.payload is not None:
+            out["payload"] = self.payload.to_dict(self.parameters)
+        return out
 
 
 def valid_parameter_names(robot) -> dict[str, float]:
@@ -177,8 +238,9 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
     """Read an uncertainty TOML for ``robot`` (or the default spec when ``path`` is None).
 
     Raises:
-        UncertaintyError: Unreadable file, unknown parameter (lists the valid names),
-            σ negative, NaN or ≥ 100 %, a mean that contradicts the URDF, or a bad range.
+        UncertaintyError: Unreadable file, unknown table, parameter (lists the valid names)
+            or key, σ negative, NaN or ≥ 100 %, a mean that contradicts the URDF, a bad
+            range, or a payload refused by :func:`rbctrl.payload.parse_payload`.
     """
     if path is None:
         return default_spec(robot)
@@ -189,32 +251,31 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
         raise UncertaintyError(
             f"cannot read uncertainty file {path}: {exc}", value=str(path)
         ) from exc
+    from .payload import parse_payload
+    from .spec_entries import parse_parameter
+
+    unknown = sorted(set(data) - set(_TABLES))
+    if unknown:
+        raise UncertaintyError(
+            f"{path.name}: unknown table {unknown[0]!r}; valid tables: {', '.join(_TABLES)}",
+            element=unknown[0],
+            value=unknown[0],
+        )
     valid = valid_parameter_names(robot)
     params = []
     for name, entry in (data.get("parameters") or {}).items():
-        if name not in valid:
-            raise UncertaintyError(
-                f"unknown uncertain parameter {name!r}; valid names: {', '.join(valid)}",
-                element=name,
-                value=name,
-            )
-        entry = entry if isinstance(entry, dict) else {"sigma_percent": entry}
-        sigma = _check_sigma(name, entry.get("sigma_percent"))
-        mean = valid[name]
-        if "mean" in entry and not np.isclose(float(entry["mean"]), mean, rtol=1e-6):
-            raise UncertaintyError(
-                f"{name}: mean {entry['mean']} in {path.name} differs from the URDF's {mean}",
-                element=name,
-                value=entry["mean"],
-            )
-        params.append(UncertainParameter(name, mean, sigma))
+        params += parse_parameter(robot, valid, name, entry, path.name)
+    payload = None
+    if "payload" in data:
+        payload, extra = parse_payload(robot, data["payload"], path.name)
+        params += extra
     q, v = default_state_box(robot)
     states = data.get("states") or {}
     if "q" in states:
         q = _check_range("q", states["q"], robot.nv)
     if "v" in states:
         v = _check_range("v", states["v"], robot.nv)
-    return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v)
+    return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v, payload=payload)
 
 
 __all__ += ["default_state_box", "valid_parameter_names"]

@@ -1,0 +1,110 @@
+"""η, λ, φ when whole body parameters vary (COMs, inertias, a payload), batched.
+
+The joint torques are linear in the stacked body parameters Π = [π_1; …; π_nv] (10 per
+joint, :mod:`rbctrl.inertia_sampling`) through the joint-torque regressor Y(q, q̇, q̈):
+
+.. math:: M(q)_{:, j} = (Y(q, 0, e_j) - Y(q, 0, 0)) Π, \\qquad
+          C(q, q̇)q̇ + g(q) = Y(q, q̇, 0) Π.
+
+Per state the n + 2 regressors are evaluated once; every parameter sample then costs one
+(10 nv) × n² product, and η, λ, φ follow Eqs. (12)–(13) as in :mod:`rbctrl.sampling`.
+:func:`fill_error_models_naive` is the reference: a model copy per sample with its body
+inertias replaced, CRBA and RNEA per state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pinocchio as pin
+
+from .inertia_sampling import robot_with_body_parameters, sample_body_parameters
+
+__all__ = ["body_regressors", "fill_error_models", "fill_error_models_naive"]
+
+
+def body_regressors(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A (10 nv, n²) and b (10 nv,)·n: vec M(q) = Πᵀ A and C q̇ + g = Πᵀ B.
+
+    Returns:
+        A of shape (10 nv, n·n) with A[p, i n + j] = ∂M_ij/∂Π_p, and B of shape
+        (10 nv, n) with B[p, i] = ∂(C q̇ + g)_i/∂Π_p.
+    """
+    n = robot.nv
+    zero = np.zeros(n)
+    y0 = robot.regressor(q, zero, zero)
+    yv = robot.regressor(q, v, zero)
+    ya = np.stack([robot.regressor(q, zero, e) - y0 for e in np.eye(n)], axis=2)  # (n, P, n)
+    A = np.ascontiguousarray(np.transpose(ya, (1, 0, 2))).reshape(-1, n * n)
+    return A, np.ascontiguousarray(yv.T)
+
+
+def fill_error_models(
+    robot,
+    spec,
+    xi: np.ndarray,
+    factors: tuple[np.ndarray, np.ndarray, np.ndarray],
+    q: np.ndarray,
+    v: np.ndarray,
+    out: tuple[np.ndarray, np.ndarray, np.ndarray],
+    progress: Callable[[int, int], None] | None = None,
+) -> None:
+    """Fill ``out`` = (η, λ, φ), shapes (S, N, n, n), (S, N, n), (S, N, n, n), in place.
+
+    Args:
+        factors: (link mass scales (N, L), viscous (N, n), Coulomb (N, n)) of the samples.
+        q, v: The S states.
+    """
+    from .sampling import _inverse
+
+    scale, viscous, coulomb = factors
+    eta, lam, phi = out
+    n, N, S = robot.nv, xi.shape[0], q.shape[0]
+    Pi = sample_body_parameters(robot, spec, xi, scale).reshape(N, -1)  # (N, 10 nv)
+    pi_hat = robot.dynamic_parameters()
+    chunk = max(1, min(S, 2_000_000 // max(1, N * n * n)))
+    for start in range(0, S, chunk):
+        sl = slice(start, min(start + chunk, S))
+        regs = [body_regressors(robot, qs, vs) for qs, vs in zip(q[sl], v[sl])]
+        A = np.stack([a for a, _ in regs])  # (s, P, n²)
+        B = np.stack([b for _, b in regs])  # (s, P, n)
+        vel, sgn = v[sl], np.sign(v[sl])
+        ns = A.shape[0]
+        M_hat = (pi_hat @ A).reshape(ns, n, n)
+        h_hat = pi_hat @ B + robot.viscous * vel + robot.coulomb * sgn  # (s, n)
+        M = np.matmul(Pi, A).reshape(ns, N, n, n)
+        M = 0.5 * (M + np.swapaxes(M, 2, 3))
+        dh = (
+            np.matmul(Pi, B)
+            + viscous[None] * vel[:, None]
+            + coulomb[None] * sgn[:, None]
+            - h_hat[:, None]
+        )
+        inv = _inverse(M.reshape(-1, n, n)).reshape(M.shape)
+        phi[sl] = inv
+        eta[sl] = np.matmul(inv.reshape(ns, N * n, n), M_hat).reshape(ns, N, n, n)
+        lam[sl] = np.einsum("skij,skj->ski", inv, dh)
+        if progress is not None:
+            progress(sl.stop, S)
+
+
+def fill_error_models_naive(robot, spec, xi, factors, q, v, out) -> None:
+    """Reference for :func:`fill_error_models`: one model copy per sample (slow)."""
+    scale, viscous, coulomb = factors
+    eta, lam, phi = out
+    bodies = sample_body_parameters(robot, spec, xi, scale)
+    nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
+    for k in range(xi.shape[0]):
+        plant = robot_with_body_parameters(robot, bodies[k], viscous=viscous[k], coulomb=coulomb[k])
+        model, data = plant.model, plant.data
+        for s in range(q.shape[0]):
+            M_hat, h_hat = nominal[s]
+            M = pin.crba(model, data, q[s])
+            M = np.triu(M) + np.triu(M, 1).T
+            h = pin.nonLinearEffects(model, data, q[s], v[s])
+            h = h + plant.viscous * v[s] + plant.coulomb * np.sign(v[s])
+            inv = np.linalg.inv(M)
+            phi[s, k] = inv
+            eta[s, k] = inv @ M_hat
+            lam[s, k] = inv @ (h - h_hat)

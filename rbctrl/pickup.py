@@ -1,0 +1,200 @@
+"""The pick-up experiment: the arm grasps a payload mid-trajectory, the model does not know.
+
+The plant is the identified arm until t_pick, then the arm holding the payload
+(:func:`rbctrl.payload.attach_payload`: a step of the tip body's inertial parameters); the
+controllers' computed-torque model (Eq. 10) stays the identified one throughout, so the
+payload acts on the error dynamics as the unmodelled η, λ of Eqs. (12)–(13). Every
+controller runs the same reference — by default the workspace circle of
+:mod:`rbctrl.experiments` with its sensor noise — and is scored per joint before and
+after the pick-up.
+
+The run is two calls of :func:`rbctrl.simulation.simulate` joined at the control tick
+t_pick (which ``dt`` must divide): the computed-torque law is static, so restarting the
+loop from the state reached at t_pick is the continuous run up to the noise draws
+(seeded per segment).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .errors import SimulationError
+from .experiment_setup import build_controllers, default_circle, jsonable, start_or
+from .experiments import CIRCLE_NOISE
+from .metrics import Metrics, compute_metrics
+from .payload import PayloadSpec, attach_payload, make_payload
+from .simulation import SimulationResult, simulate
+from .trajectories import circle_trajectory
+
+__all__ = ["PickupResult", "plot_pickup", "run_pickup"]
+
+
+@dataclass(frozen=True)
+class PickupResult:
+    """Runs and per-joint metrics of the pick-up, per controller name.
+
+    Attributes:
+        runs: The whole run (t from 0 to the horizon) per controller.
+        before: Metrics over t < t_pick. after: Metrics over t ≥ t_pick.
+        t_pick: Pick-up time [s]. mass: Payload mass [kg].
+    """
+
+    runs: Mapping[str, SimulationResult]
+    before: Mapping[str, Metrics]
+    after: Mapping[str, Metrics]
+    t_pick: float
+    mass: float
+    settings: Mapping[str, object] = field(default_factory=dict)
+    name: str = "pickup"
+
+    def per_joint(self) -> dict[str, dict[str, list]]:
+        """Controller → max and RMS joint error after the pick-up, per joint [rad]."""
+        return {
+            k: {
+                "max_error_after_rad": list(m.max_error_per_joint),
+                "rms_error_after_rad": list(m.rms_error_per_joint),
+                "max_error_before_rad": list(self.before[k].max_error_per_joint),
+            }
+            for k, m in self.after.items()
+        }
+
+    def to_dict(self) -> dict:
+        """``{"experiment", "settings", "metrics": {controller: {"before", "after"}}}``."""
+        return {
+            "experiment": self.name,
+            "settings": jsonable(self.settings),
+            "metrics": {
+                k: {"before": self.before[k].to_dict(), "after": m.to_dict()}
+                for k, m in self.after.items()
+            },
+            "per_joint": jsonable(self.per_joint()),
+        }
+
+
+class _Shifted:
+    """``trajectory`` seen from t₀: sample(t) = trajectory.sample(t + t₀)."""
+
+    def __init__(self, trajectory, t0: float) -> None:
+        self.trajectory, self.t0 = trajectory, t0
+
+    def sample(self, t):
+        return self.trajectory.sample(np.asarray(t, dtype=float) + self.t0)
+
+
+def _join(a: SimulationResult, b: SimulationResult, t_pick: float) -> SimulationResult:
+    keys = ("q", "v", "q_ref", "v_ref", "a_ref", "tau", "tau_d", "e", "ed")
+    out = {k: np.concatenate([getattr(a, k)[:-1], getattr(b, k)]) for k in keys}
+    out["t"] = np.concatenate([a.t[:-1], b.t + t_pick])
+    for arr in out.values():
+        arr.setflags(write=False)
+    meta = dict(a.meta, t_pick=t_pick)
+    return replace(a, meta=meta, **out)
+
+
+def run_pickup(
+    robot,
+    gains,
+    mass: float = 3.0,
+    *,
+    payload: PayloadSpec | None = None,
+    t_pick: float = 2.0,
+    duration: float = 4.0,
+    trajectory=None,
+    q0=None,
+    dt: float = 1e-3,
+    noise=CIRCLE_NOISE,
+    seed: int = 0,
+    saturate: bool = False,
+    friction: str = "stick_slip",
+) -> PickupResult:
+    """Every controller of ``gains`` tracks the reference; the payload is picked at t_pick.
+
+    Args:
+        robot: The identified model (the controllers' model, and the plant before t_pick).
+        gains: Controller name → K, shape (n, 2n), u = −Kx (e.g. ``{"hinf": K, "pd": …}``).
+        mass: Payload mass [kg] (overrides ``payload.mass``).
+        payload: Where and what (:func:`rbctrl.payload.make_payload`); default a point
+            mass at the tip frame's origin.
+        t_pick: Pick-up time [s], a multiple of ``dt`` inside (0, duration).
+        duration: Horizon [s]. dt: Control period [s].
+        trajectory: Object with ``sample(t)``; default the experiments' workspace circle
+            (period 4 s) through the start configuration ``q0``.
+        noise, seed, saturate, friction: As :func:`rbctrl.experiments.run_circle`.
+
+    Raises:
+        SimulationError: t_pick not a control tick inside the horizon.
+        UncertaintyError: Negative mass or a payload refused by
+            :func:`rbctrl.payload.make_payload`.
+    """
+    k_pick = round(t_pick / dt)
+    if not (0 < k_pick < round(duration / dt)) or abs(k_pick * dt - t_pick) > 1e-9:
+        raise SimulationError(
+            f"t_pick = {t_pick} s must be a control tick (dt = {dt} s) inside (0, {duration})",
+            value=t_pick,
+        )
+    q0 = start_or(robot, q0)
+    payload = make_payload(robot, mass) if payload is None else payload
+    loaded = attach_payload(robot, payload, mass)
+    if trajectory is None:
+        circle = default_circle(robot, q0)
+        grid = np.arange(round(duration / dt) + 1) * dt
+        trajectory = circle_trajectory(robot, circle, t_grid=grid, q0=q0)
+    ctrls = build_controllers(robot, gains, saturate)
+    opts = dict(dt=dt, noise=noise, friction=friction)
+    runs, before, after = {}, {}, {}
+    for name, ctrl in ctrls.items():
+        first = simulate(robot, ctrl, trajectory, duration=t_pick, seed=[seed, 0], **opts)
+        second = simulate(
+            loaded,
+            ctrl,
+            _Shifted(trajectory, t_pick),
+            duration=duration - t_pick,
+            q0=first.q[-1],
+            v0=first.v[-1],
+            seed=[seed, 1],
+            **opts,
+        )
+        runs[name] = _join(first, second, t_pick)
+        before[name] = compute_metrics(first, robot)
+        after[name] = compute_metrics(second, robot)
+    settings = {
+        "t_pick_s": t_pick,
+        "duration_s": duration,
+        "dt_s": dt,
+        "payload": payload.to_dict(),
+        "mass_kg": float(mass),
+        "friction": friction,
+        "noise": None if noise is None else [noise.sigma_q, noise.sigma_v],
+        "q0": q0,
+    }
+    return PickupResult(runs, before, after, t_pick, float(mass), settings)
+
+
+def plot_pickup(result: PickupResult, path=None):
+    """Joint errors e_i(t) [rad] of every controller, one panel per joint, t_pick marked.
+
+    Returns the :class:`matplotlib.figure.Figure`, also written as PNG to ``path`` if given.
+    """
+    from matplotlib.figure import Figure
+
+    names = list(result.runs)
+    n = result.runs[names[0]].e.shape[1]
+    fig = Figure(figsize=(8, 1.6 * n + 0.6))
+    axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
+    for i, ax in enumerate(axes):
+        for name in names:
+            run = result.runs[name]
+            ax.plot(run.t, run.e[:, i], lw=1.0, label=name)
+        ax.axvline(result.t_pick, color="k", lw=0.8, ls="--")
+        ax.set_ylabel(f"e{i + 1} [rad]")
+    axes[0].set_title(f"pick-up of {result.mass:g} kg at t = {result.t_pick:g} s")
+    axes[0].legend(loc="upper left", fontsize="small")
+    axes[-1].set_xlabel("t [s]")
+    if path is not None:
+        from .plots import _save
+
+        _save(fig, path)
+    return fig
