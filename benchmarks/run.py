@@ -48,6 +48,28 @@ def mc_batched_vs_naive(name: str, quick: bool) -> dict:
     }
 
 
+def mc_payload_batched_vs_naive(quick: bool) -> dict:
+    """UR5 with the bundled 0–3 kg payload spec: batched body-parameter path vs naive loop."""
+    from rbctrl.payload import payload_spec_path
+    from rbctrl.uncertainty import load_spec
+
+    robot = Robot.from_name("ur5")
+    spec = load_spec(robot, payload_spec_path("ur5"))
+    n_fast, s_fast = (200, 50) if quick else (1000, 100)
+    n_slow, s_slow = (10, 20) if quick else (30, 50)
+    t_fast = _best(lambda: sample_error_models(robot, spec, n_fast, s_fast, seed=0), 3)
+    t_slow = _best(lambda: sample_error_models_naive(robot, spec, n_slow, s_slow, seed=0), 1)
+    fast = n_fast * s_fast / t_fast
+    slow = n_slow * s_slow / t_slow
+    return {
+        "name": "mc_batched_vs_naive_ur5_payload",
+        "value": fast,
+        "unit": "pairs/s",
+        "baseline": slow,
+        "ratio": fast / slow,
+    }
+
+
 def campaign_scaling(quick: bool) -> dict:
     """Monte Carlo plants per second on 2 worker processes against 1, same plants."""
     from concurrent.futures import ProcessPoolExecutor
@@ -111,6 +133,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     Robot.from_name("rr_planar")  # warm-up imports
     rows = [mc_batched_vs_naive("rr_planar", args.quick), mc_batched_vs_naive("ur5", args.quick)]
+    rows.append(mc_payload_batched_vs_naive(args.quick))
     rows += optional_rows(args.quick)
     rows.append(campaign_scaling(args.quick))
     print(f"{'name':<32}{'value':>14}{'unit':>22}{'baseline':>14}{'ratio':>10}")

@@ -115,3 +115,21 @@ __all__ = [
     "synthesize_with_cuts",
     "validate_urdf",
 ]
+
+# Payload, COM and inertia uncertainty (issue 16).
+from .payload import PayloadSpec, attach_payload, make_payload, payload_spec_path  # noqa: E402
+from .payload_sweep import PayloadSweep, payload_sweep, plot_payload_sweep  # noqa: E402
+from .pickup import PickupResult, plot_pickup, run_pickup  # noqa: E402
+
+__all__ += [
+    "PayloadSpec",
+    "PayloadSweep",
+    "PickupResult",
+    "attach_payload",
+    "make_payload",
+    "payload_spec_path",
+    "payload_sweep",
+    "plot_payload_sweep",
+    "plot_pickup",
+    "run_pickup",
+]

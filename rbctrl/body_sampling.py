@@ -6,8 +6,11 @@ joint, :mod:`rbctrl.inertia_sampling`) through the joint-torque regressor Y(q, q
 .. math:: M(q)_{:, j} = (Y(q, 0, e_j) - Y(q, 0, 0)) Π, \\qquad
           C(q, q̇)q̇ + g(q) = Y(q, q̇, 0) Π.
 
-Per state the n + 2 regressors are evaluated once; every parameter sample then costs one
-(10 nv) × n² product, and η, λ, φ follow Eqs. (12)–(13) as in :mod:`rbctrl.sampling`.
+Per state the n + 2 regressors are evaluated once; the sampled ΔΠ = Π − Π̂ is factored
+once as coef · basis (a thin SVD: its rank is the number of independent directions, e.g.
+one per link-mass scale and one for a payload of fixed shape), so every parameter sample
+costs one rank × n² product, and η, λ, φ follow Eqs. (12)–(13) as in
+:mod:`rbctrl.sampling`.
 :func:`fill_error_models_naive` is the reference: a model copy per sample with its body
 inertias replaced, CRBA and RNEA per state.
 """
@@ -61,8 +64,13 @@ def fill_error_models(
     scale, viscous, coulomb = factors
     eta, lam, phi = out
     n, N, S = robot.nv, xi.shape[0], q.shape[0]
-    Pi = sample_body_parameters(robot, spec, xi, scale).reshape(N, -1)  # (N, 10 nv)
     pi_hat = robot.dynamic_parameters()
+    dPi = sample_body_parameters(robot, spec, xi, scale).reshape(N, -1) - pi_hat  # (N, 10 nv)
+    # ΔΠ has low rank (one direction per mass scale, one for a payload of fixed shape):
+    # ΔΠ = coef · basis exactly (singular values below 1e-13 of the largest dropped).
+    U, sv, Vt = np.linalg.svd(dPi, full_matrices=False)
+    r = int((sv > 1e-13 * sv[0]).sum()) if sv.size and sv[0] > 0 else 0
+    coef, basis = U[:, :r] * sv[:r], Vt[:r]
     chunk = max(1, min(S, 2_000_000 // max(1, N * n * n)))
     for start in range(0, S, chunk):
         sl = slice(start, min(start + chunk, S))
@@ -73,10 +81,10 @@ def fill_error_models(
         ns = A.shape[0]
         M_hat = (pi_hat @ A).reshape(ns, n, n)
         h_hat = pi_hat @ B + robot.viscous * vel + robot.coulomb * sgn  # (s, n)
-        M = np.matmul(Pi, A).reshape(ns, N, n, n)
-        M = 0.5 * (M + np.swapaxes(M, 2, 3))
+        M = (M_hat.reshape(ns, 1, n * n) + np.matmul(coef, basis @ A)).reshape(ns, N, n, n)
         dh = (
-            np.matmul(Pi, B)
+            (pi_hat @ B)[:, None]
+            + np.matmul(coef, basis @ B)
             + viscous[None] * vel[:, None]
             + coulomb[None] * sgn[:, None]
             - h_hat[:, None]
@@ -84,7 +92,7 @@ def fill_error_models(
         inv = _inverse(M.reshape(-1, n, n)).reshape(M.shape)
         phi[sl] = inv
         eta[sl] = np.matmul(inv.reshape(ns, N * n, n), M_hat).reshape(ns, N, n, n)
-        lam[sl] = np.einsum("skij,skj->ski", inv, dh)
+        lam[sl] = np.matmul(inv, dh[..., None])[..., 0]
         if progress is not None:
             progress(sl.stop, S)
 

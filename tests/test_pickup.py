@@ -1,0 +1,106 @@
+"""Tests of rbctrl.pickup, rbctrl.payload_sweep and the payload design end to end."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rbctrl.baselines import pd_gain
+from rbctrl.errors import SimulationError
+from rbctrl.payload import fix_payload_mass, payload_spec_path
+from rbctrl.payload_sweep import payload_sweep, plot_payload_sweep
+from rbctrl.pickup import plot_pickup, run_pickup
+from rbctrl.polytope import build_polytope
+from rbctrl.sampling import sample_error_models
+from rbctrl.simulation import simulate
+from rbctrl.trajectories import JointStep
+from rbctrl.uncertainty import load_spec
+from rbctrl.verification import closed_loop, hinf_norm
+from rbctrl.vertex import error_model
+from rbctrl.weights import DEFAULT_WEIGHTS
+
+STIFF = np.hstack([400.0 * np.eye(6), 40.0 * np.eye(6)])
+
+
+@pytest.fixture(scope="module")
+def payload_spec(ur5):
+    return load_spec(ur5, payload_spec_path("ur5"))
+
+
+def test_split_run_equals_one_run(ur5):
+    """With no payload and no noise, the two joined segments equal one continuous run."""
+    from rbctrl.controller import ComputedTorque
+    from rbctrl.experiment_setup import start_configuration, step_goal
+
+    q0 = start_configuration(ur5)
+    traj = JointStep(q0, step_goal(ur5, q0))
+    res = run_pickup(ur5, {"k": STIFF}, 0.0, t_pick=0.1, duration=0.2, trajectory=traj, noise=None)
+    ref = simulate(ur5, ComputedTorque(ur5, STIFF), traj, duration=0.2)
+    run = res.runs["k"]
+    np.testing.assert_allclose(run.t, ref.t, atol=1e-12)
+    np.testing.assert_allclose(run.q, ref.q, atol=1e-10)
+    np.testing.assert_allclose(run.tau, ref.tau, atol=1e-8)
+
+
+def test_pickup_disturbs_both_controllers(ur5):
+    """A 3 kg pick-up raises every controller's joint error after t_pick above its error before."""
+    gains = {"stiff": STIFF, "pd": pd_gain(6)}
+    res = run_pickup(ur5, gains, 3.0, t_pick=0.3, duration=0.6)
+    for name in gains:
+        assert res.after[name].max_error > 10 * res.before[name].max_error
+        assert len(res.per_joint()[name]["max_error_after_rad"]) == 6
+    assert res.to_dict()["settings"]["mass_kg"] == 3.0
+    fig = plot_pickup(res)
+    assert len(fig.axes) == 6 and len(fig.axes[0].lines) == 3  # two controllers + t_pick
+
+
+def test_pickup_time_must_be_a_tick(ur5):
+    """t_pick outside the horizon or off the control grid is refused."""
+    with pytest.raises(SimulationError, match="t_pick"):
+        run_pickup(ur5, {"pd": pd_gain(6)}, 1.0, t_pick=0.5, duration=0.4)
+    with pytest.raises(SimulationError, match="t_pick"):
+        run_pickup(ur5, {"pd": pd_gain(6)}, 1.0, t_pick=0.1005, duration=0.4)
+
+
+def test_sweep_at_zero_mass_is_the_nominal_plant(ur5, payload_spec, tmp_path):
+    """Payload-only spec: the sweep at 0 kg is the worst nominal-plant norm at the states."""
+    from dataclasses import replace
+
+    spec = replace(
+        payload_spec, parameters=tuple(p for p in payload_spec.parameters if p.target == "payload")
+    )
+    sweep = payload_sweep(ur5, spec, {"pd": pd_gain(6)}, [0.0, 3.0], n_parameters=2, n_states=6)
+    states = sample_error_models(ur5, fix_payload_mass(spec, 0.0), 2, 6, seed=0).q
+    C, D = DEFAULT_WEIGHTS.matrices(6)
+    norms = [
+        hinf_norm(
+            *closed_loop(
+                error_model(np.eye(6), np.linalg.inv(ur5.mass_matrix(q))), pd_gain(6), C, D
+            )
+        )
+        for q in states
+    ]
+    assert sweep.worst_norm["pd"][0] == pytest.approx(max(norms), rel=1e-6)
+    assert sweep.stable_fraction["pd"].tolist() == [1.0, 1.0]
+    fig = plot_payload_sweep(sweep, tmp_path / "sweep.png")
+    assert (tmp_path / "sweep.png").stat().st_size > 0 and len(fig.axes) == 1
+
+
+def test_polytope_vertices_stay_invertible(ur5, payload_spec):
+    """Every auto-polytope vertex of the 0–3 kg payload has eig(η) ≥ ½ the smallest sampled one."""
+    s = sample_error_models(ur5, payload_spec, 200, 50, seed=0)
+    poly = build_polytope(s, "auto")
+    low = min(np.linalg.eigvals(v.eta).real.min() for v in poly.vertices)
+    assert low >= 0.5 * np.linalg.eigvals(s.eta).real.min() - 1e-9
+    assert np.linalg.eigvals(s.eta).real.min() < 0.7  # the payload is in the samples
+
+
+@pytest.mark.slow
+def test_ur5_payload_design_certifies(ur5):
+    """A UR5 design over a 0–3 kg payload certifies on fresh plants that carry the payload."""
+    from rbctrl.design import run_design
+
+    d = run_design(ur5, uncertainty=payload_spec_path("ur5"), n_parameters=100, n_states=30)
+    assert d.certified()
+    assert np.linalg.eigvals(d.uncertainty.fresh.eta).real.min() < 0.7
+    assert d.uncertainty.spec.to_dict()["payload"]["mass_range_kg"] == [0.0, 3.0]
