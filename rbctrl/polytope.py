@@ -217,7 +217,9 @@ def pca_polytope(samples, *, max_vertices: int = DEFAULT_MAX_VERTICES, margin: f
     lo, hi = c.min(0), c.max(0)
     pad = margin * (hi - lo)
     frame = AffineBox(idx, mean, scale, basis, lo - pad, hi + pad)
-    frame, shrink = _physical_frame(frame, n, samples.eta)
+    from .physical_box import physical_frame
+
+    frame, shrink = physical_frame(frame, n, samples.eta)
     verts = _expand(frame.corners(), idx, n)
     kept = float((sv[:k] ** 2).sum() / (sv**2).sum())
     desc = (
@@ -226,37 +228,6 @@ def pca_polytope(samples, *, max_vertices: int = DEFAULT_MAX_VERTICES, margin: f
     if shrink < 1.0:
         desc += f", shrunk to {shrink:.3g} about the mean so every vertex's eta stays invertible"
     return Polytope("pca", _vertices_from_points(verts, n), desc, frame)
-
-
-def _min_eta_eig(frame: AffineBox, n: int) -> float:
-    eta = _expand(frame.corners(), frame.idx, n)[:, : n * n].reshape(-1, n, n)
-    return float(np.linalg.eigvals(eta).real.min())
-
-
-def _physical_frame(frame: AffineBox, n: int, eta: np.ndarray, floor: float = 0.5):
-    """Shrink a PCA box about the sample mean until every corner's η has eigenvalues
-    ≥ ``floor`` × the smallest sampled one (η = M⁻¹M̂ of a real plant has positive real
-    eigenvalues; a corner with a singular η makes the LMIs infeasible for every K).
-
-    Large variations of M (e.g. a payload of the arm's own wrist mass) make the corners of
-    the box, which combine the extremes of every direction, leave the physical set. The
-    shrink factor t ∈ (0, 1] is found by bisection; the samples the smaller box misses are
-    left to the cutting planes (:mod:`rbctrl.cutting_plane`). Returns (frame, t).
-    """
-    target = floor * float(np.linalg.eigvals(eta[:: max(1, len(eta) // 20000)]).real.min())
-    if _min_eta_eig(frame, n) >= target:
-        return frame, 1.0
-
-    def scaled(t: float) -> AffineBox:
-        return AffineBox(
-            frame.idx, frame.mean, frame.scale, frame.basis, t * frame.lo, t * frame.hi
-        )
-
-    lo_t, hi_t = 0.0, 1.0
-    for _ in range(30):
-        mid = 0.5 * (lo_t + hi_t)
-        lo_t, hi_t = (mid, hi_t) if _min_eta_eig(scaled(mid), n) >= target else (lo_t, mid)
-    return scaled(lo_t), lo_t
 
 
 def build_polytope(

@@ -166,3 +166,20 @@ def test_com_and_inertia_entries_expand(ur5, tmp_path):
         "forearm_link.inertia_2",
         "forearm_link.inertia_3",
     ]
+
+
+def test_uniform_link_and_friction_ranges_fast_path(rr, tmp_path):
+    """Uniform link-mass and damping ranges: the fast path equals the naive loop to 1e-9."""
+    path = spec_file(
+        tmp_path,
+        '[parameters]\n"link1.mass" = { range_percent = [-5, 5] }\n'
+        '"joint2.damping" = { range = [0.5, 1.5] }\n"joint1.friction" = 0.3\n',
+    )
+    spec = load_spec(rr, path)
+    assert [p.distribution for p in spec.parameters] == ["uniform", "uniform", "normal"]
+    fast = sample_error_models(rr, spec, 8, 6, seed=2)
+    slow = sample_error_models_naive(rr, spec, 8, 6, seed=2)
+    for key in ("eta", "lam", "phi"):
+        a, b = getattr(fast, key), getattr(slow, key)
+        assert np.abs(a - b).max() <= 1e-9 * max(1.0, np.abs(b).max())
+    assert spec.to_dict()["parameters"][1]["bounds"] == [0.5, 1.5]
