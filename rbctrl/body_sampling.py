@@ -71,7 +71,7 @@ def fill_error_models(
     U, sv, Vt = np.linalg.svd(dPi, full_matrices=False)
     r = int((sv > 1e-13 * sv[0]).sum()) if sv.size and sv[0] > 0 else 0
     coef, basis = U[:, :r] * sv[:r], Vt[:r]
-    chunk = max(1, min(S, 2_000_000 // max(1, N * n * n)))
+    chunk = max(1, min(S, 250_000 // max(1, N * n * n)))  # ≈ 2 MB blocks: cache-friendly
     for start in range(0, S, chunk):
         sl = slice(start, min(start + chunk, S))
         regs = [body_regressors(robot, qs, vs) for qs, vs in zip(q[sl], v[sl])]
