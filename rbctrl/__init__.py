@@ -32,6 +32,8 @@ from rbctrl.errors import (
     UrdfError,
 )
 from rbctrl.experiments.metrics import Metrics
+from rbctrl.experiments.payload_sweep import PayloadSweep, payload_sweep, plot_payload_sweep
+from rbctrl.experiments.pickup import PickupResult, plot_pickup, run_pickup
 from rbctrl.experiments.scenarios import (
     ExperimentResult,
     claims,
@@ -61,6 +63,7 @@ from rbctrl.synthesis.regions import PoleRegion, region_violation
 from rbctrl.synthesis.sampled_data import SampledDataCheck, SampledDataWarning, check_sampled_data
 from rbctrl.synthesis.verification import SampleCheck, check_samples, hinf_norm
 from rbctrl.synthesis.worstcase import WorstCase, worst_case
+from rbctrl.uncertainty.payload import PayloadSpec, attach_payload, make_payload, payload_spec_path
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
@@ -91,6 +94,9 @@ __all__ = [
     "Metrics",
     "ModelError",
     "PAPER_K",
+    "PayloadSpec",
+    "PayloadSweep",
+    "PickupResult",
     "PoleRegion",
     "Polytope",
     "PolytopeCertificate",
@@ -123,6 +129,7 @@ __all__ = [
     "Weights",
     "WorstCase",
     "__version__",
+    "attach_payload",
     "build_lmi_model",
     "build_polytope",
     "check_sampled_data",
@@ -142,8 +149,13 @@ __all__ = [
     "lmi_violations",
     "load_design",
     "load_spec",
+    "make_payload",
     "model_result",
+    "payload_spec_path",
+    "payload_sweep",
     "pd_gain",
+    "plot_payload_sweep",
+    "plot_pickup",
     "polytope_certificate",
     "region_violation",
     "render_html",
@@ -152,6 +164,7 @@ __all__ = [
     "run_design",
     "run_disturbance",
     "run_monte_carlo",
+    "run_pickup",
     "run_simulate",
     "run_step",
     "run_uncertainty",

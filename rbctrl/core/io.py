@@ -12,7 +12,7 @@ import numpy as np
 
 from rbctrl.errors import ExportError
 
-__all__ = ["read_json", "to_jsonable", "write_atomic", "write_json"]
+__all__ = ["read_json", "save_figure", "to_jsonable", "write_atomic", "write_json"]
 
 
 def to_jsonable(value: Any) -> Any:
@@ -78,3 +78,15 @@ def read_json(path: str | os.PathLike[str], *, what: str = "file") -> dict:
     if not isinstance(obj, dict):
         raise DesignFileError(f"{what} {path} is not a JSON object", value=str(path))
     return obj
+
+
+def save_figure(fig, path: str | os.PathLike[str], *, dpi: int = 120) -> Path:
+    """Write a matplotlib figure as PNG, atomically (a temporary file renamed into place)."""
+    import io as _io
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig)
+    buf = _io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    return write_atomic(path, buf.getvalue())

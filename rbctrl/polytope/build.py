@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rbctrl.errors import PolytopeError
+from rbctrl.polytope.affine_box import AffineBox, _coordinates, _expand
 from rbctrl.polytope.vertex import Vertex, error_model
 
 __all__ = [
@@ -29,43 +30,6 @@ DEFAULT_MAX_VERTICES = 64
 #: Vertex count of the PCA fallback of ``"auto"`` (keeps 6–7-joint syntheses in seconds).
 AUTO_PCA_VERTICES = 16
 POLYTOPE_METHODS = ("auto", "box", "pca", "paper")
-
-
-@dataclass(frozen=True)
-class AffineBox:
-    """A box in an affine frame of the coordinates c = ((p[idx] − mean) / scale) · basis.
-
-    Attributes:
-        idx: Independent coordinates of p = [vec η; vec φ] (all of η, φ's upper triangle).
-        mean: Origin of the frame, shape (d,).
-        scale: Per-coordinate scale, shape (d,).
-        basis: Orthonormal directions, shape (d, k).
-        lo: Lower box edges in the frame, shape (k,).
-        hi: Upper box edges in the frame, shape (k,).
-    """
-
-    idx: np.ndarray
-    mean: np.ndarray
-    scale: np.ndarray
-    basis: np.ndarray
-    lo: np.ndarray
-    hi: np.ndarray
-
-    def contains(self, points: np.ndarray, *, rtol: float = 1e-9) -> np.ndarray:
-        """Exact membership: on the affine subspace (to rtol) and inside the box."""
-        z = (points[:, self.idx] - self.mean) / self.scale
-        c = z @ self.basis
-        resid = np.linalg.norm(z - c @ self.basis.T, axis=1)
-        span = np.maximum(self.hi - self.lo, 1e-300)
-        tol = rtol * max(1.0, float(np.linalg.norm(self.hi - self.lo)))
-        inside = np.all((c >= self.lo - rtol * span) & (c <= self.hi + rtol * span), axis=1)
-        return inside & (resid <= tol)
-
-    def corners(self) -> np.ndarray:
-        """The 2^k corners, mapped back to the independent coordinates."""
-        k = len(self.lo)
-        bits = np.array(np.meshgrid(*[[0, 1]] * k, indexing="ij")).reshape(k, -1).T
-        return self.mean + (np.where(bits == 1, self.hi, self.lo) @ self.basis.T) * self.scale
 
 
 @dataclass(frozen=True)
@@ -136,26 +100,6 @@ def paper_polytope(samples) -> Polytope:
     return Polytope("paper", (vmax, vmin), "element-wise max and min (Eqs. 37-38)")
 
 
-def _coordinates(points: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Independent coordinates: all of η, the upper triangle of the symmetric φ."""
-    nn = n * n
-    iu = np.triu_indices(n)
-    phi_idx = nn + iu[0] * n + iu[1]
-    idx = np.concatenate([np.arange(nn), phi_idx])
-    return points[:, idx], idx
-
-
-def _expand(coords: np.ndarray, idx: np.ndarray, n: int) -> np.ndarray:
-    """Inverse of :func:`_coordinates` (fills the lower triangle of φ)."""
-    out = np.zeros((coords.shape[0], 2 * n * n))
-    out[:, idx] = coords
-    phi = out[:, n * n :].reshape(-1, n, n)
-    iu = np.triu_indices(n, 1)
-    phi[:, iu[1], iu[0]] = phi[:, iu[0], iu[1]]
-    out[:, n * n :] = phi.reshape(-1, n * n)
-    return out
-
-
 def _varying(coords: np.ndarray, rtol: float = 1e-9) -> np.ndarray:
     span = coords.max(axis=0) - coords.min(axis=0)
     return span > rtol * max(1.0, np.abs(coords).max())
@@ -214,11 +158,16 @@ def pca_polytope(samples, *, max_vertices: int = DEFAULT_MAX_VERTICES, margin: f
     lo, hi = c.min(0), c.max(0)
     pad = margin * (hi - lo)
     frame = AffineBox(idx, mean, scale, basis, lo - pad, hi + pad)
+    from rbctrl.polytope.physical_box import physical_frame
+
+    frame, shrink = physical_frame(frame, n, samples.eta)
     verts = _expand(frame.corners(), idx, n)
     kept = float((sv[:k] ** 2).sum() / (sv**2).sum())
     desc = (
         f"box in {k} principal directions ({100 * kept:.1f} % of the variance), margin {margin:g}"
     )
+    if shrink < 1.0:
+        desc += f", shrunk to {shrink:.3g} about the mean so every vertex's eta stays invertible"
     return Polytope("pca", _vertices_from_points(verts, n), desc, frame)
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from rbctrl.uncertainty.sampling import ErrorModelSamples, _draws, _pack
+from rbctrl.uncertainty.sampling import ErrorModelSamples, _draws, _pack, needs_body_parameters
 from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = ["sample_error_models_naive"]
@@ -24,6 +24,11 @@ def sample_error_models_naive(
     xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
         robot, spec, n_parameters, n_states, seed
     )
+    if needs_body_parameters(spec):
+        from rbctrl.uncertainty.body_sampling import fill_error_models_naive
+
+        fill_error_models_naive(robot, spec, xi, (scale, viscous, coulomb), q, v, (eta, lam, phi))
+        return _pack(eta, lam, phi, q, v, xi, seed)
     links = [lp.link for lp in robot.links]
     nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
     for k in range(n_parameters):

@@ -9,7 +9,19 @@ with σ_i given in percent as in Table 1. Parameters are named
 * ``<link>.mass``: scales the link's whole inertia (mass, first moment, rotational inertia),
   i.e. a mass uncertainty at a fixed centre of mass [kg];
 * ``<joint>.damping``: viscous friction coefficient [N·m·s/rad];
-* ``<joint>.friction``: Coulomb friction torque [N·m].
+* ``<joint>.friction``: Coulomb friction torque [N·m];
+* ``<link>.com``: offset of the link's centre of mass in the link frame [m], expanded into
+  ``<link>.com_x``, ``_y``, ``_z`` (mean 0);
+* ``<link>.inertia``: relative spread of the principal second moments of the link's mass
+  distribution about its COM, expanded into ``<link>.inertia_1``, ``_2``, ``_3`` (means
+  the identified moments [kg·m²]; see :mod:`rbctrl.uncertainty.inertia_sampling`);
+* a ``[payload]`` table: a rigid body attached to a frame (default the tip), mass [kg]
+  and COM [m] fixed or bounded (``payload.mass``, ``payload.com_x`` …), see
+  :mod:`rbctrl.uncertainty.payload`.
+
+Besides the normal of Eq. (15) (``sigma_percent``, or ``sigma`` in the parameter's unit),
+a parameter may be uniform on a bounded range (``range = [lo, hi]`` in its unit, or
+``range_percent = [lo, hi]`` of its mean): value = lo + (hi − lo)(ξ + 1)/2, ξ ~ U[−1, 1].
 
 The specification is read from TOML (see ``urdf/rr_planar.uncertainty.toml``)::
 
@@ -32,6 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from rbctrl.errors import UncertaintyError
+from rbctrl.uncertainty.parameter import UncertainParameter
 
 try:  # Python ≥ 3.11
     import tomllib
@@ -49,31 +62,7 @@ __all__ = [
 #: σ [%] given to every link mass and joint friction when no file is passed.
 DEFAULT_SIGMA_PERCENT = 1.0
 _KINDS = ("mass", "damping", "friction")
-
-
-@dataclass(frozen=True)
-class UncertainParameter:
-    """One uncertain parameter k̂(1 + σ ξ) of Eq. (15).
-
-    Attributes:
-        name: ``"<link>.mass"``, ``"<joint>.damping"`` or ``"<joint>.friction"``.
-        mean: Identified value k̂ (from the URDF).
-        sigma_percent: Standard deviation σ [% of k̂].
-    """
-
-    name: str
-    mean: float
-    sigma_percent: float
-
-    @property
-    def target(self) -> str:
-        """Link or joint name."""
-        return self.name.rsplit(".", 1)[0]
-
-    @property
-    def kind(self) -> str:
-        """``"mass"``, ``"damping"`` or ``"friction"``."""
-        return self.name.rsplit(".", 1)[1]
+_TABLES = ("parameters", "states", "payload")
 
 
 @dataclass(frozen=True)
@@ -84,11 +73,13 @@ class UncertaintySpec:
         parameters: The uncertain parameters.
         q_range: Joint position box in tangent coordinates, shape (nv, 2) [rad].
         v_range: Joint velocity box, shape (nv, 2) [rad/s].
+        payload: The payload body (:class:`rbctrl.uncertainty.payload.PayloadSpec`), or None.
     """
 
     parameters: tuple[UncertainParameter, ...]
     q_range: np.ndarray
     v_range: np.ndarray
+    payload: object | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -97,13 +88,13 @@ class UncertaintySpec:
 
     def to_dict(self) -> dict:
         """JSON-ready description (the ``uncertainty`` block of design.json)."""
-        return {
-            "parameters": [
-                {"name": p.name, "mean": p.mean, "sigma_percent": p.sigma_percent}
-                for p in self.parameters
-            ],
+        out = {
+            "parameters": [p.to_dict() for p in self.parameters],
             "state_ranges": {"q": self.q_range.tolist(), "v": self.v_range.tolist()},
         }
+        if self.payload is not None:
+            out["payload"] = self.payload.to_dict(self.parameters)
+        return out
 
 
 def valid_parameter_names(robot) -> dict[str, float]:
@@ -115,20 +106,6 @@ def valid_parameter_names(robot) -> dict[str, float]:
         out[f"{joint}.friction"] = float(robot.coulomb[idx])
         del i
     return out
-
-
-def _check_sigma(name: str, sigma) -> float:
-    try:
-        s = float(sigma)
-    except (TypeError, ValueError) as exc:
-        raise UncertaintyError(f"{name}: sigma_percent must be a number", value=sigma) from exc
-    if not np.isfinite(s) or s < 0.0 or s >= 100.0:
-        raise UncertaintyError(
-            f"{name}: sigma_percent must be finite and in [0, 100), got {s}",
-            element=name,
-            value=s,
-        )
-    return s
 
 
 def _check_range(key: str, value, nv: int) -> np.ndarray:
@@ -177,8 +154,9 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
     """Read an uncertainty TOML for ``robot`` (or the default spec when ``path`` is None).
 
     Raises:
-        UncertaintyError: Unreadable file, unknown parameter (lists the valid names),
-            σ negative, NaN or ≥ 100 %, a mean that contradicts the URDF, or a bad range.
+        UncertaintyError: Unreadable file, unknown table, parameter (lists the valid names)
+            or key, σ negative, NaN or ≥ 100 %, a mean that contradicts the URDF, a bad
+            range, or a payload refused by :func:`rbctrl.uncertainty.payload.parse_payload`.
     """
     if path is None:
         return default_spec(robot)
@@ -189,32 +167,31 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
         raise UncertaintyError(
             f"cannot read uncertainty file {path}: {exc}", value=str(path)
         ) from exc
+    from rbctrl.uncertainty.payload import parse_payload
+    from rbctrl.uncertainty.spec_entries import parse_parameter
+
+    unknown = sorted(set(data) - set(_TABLES))
+    if unknown:
+        raise UncertaintyError(
+            f"{path.name}: unknown table {unknown[0]!r}; valid tables: {', '.join(_TABLES)}",
+            element=unknown[0],
+            value=unknown[0],
+        )
     valid = valid_parameter_names(robot)
     params = []
     for name, entry in (data.get("parameters") or {}).items():
-        if name not in valid:
-            raise UncertaintyError(
-                f"unknown uncertain parameter {name!r}; valid names: {', '.join(valid)}",
-                element=name,
-                value=name,
-            )
-        entry = entry if isinstance(entry, dict) else {"sigma_percent": entry}
-        sigma = _check_sigma(name, entry.get("sigma_percent"))
-        mean = valid[name]
-        if "mean" in entry and not np.isclose(float(entry["mean"]), mean, rtol=1e-6):
-            raise UncertaintyError(
-                f"{name}: mean {entry['mean']} in {path.name} differs from the URDF's {mean}",
-                element=name,
-                value=entry["mean"],
-            )
-        params.append(UncertainParameter(name, mean, sigma))
+        params += parse_parameter(robot, valid, name, entry, path.name)
+    payload = None
+    if "payload" in data:
+        payload, extra = parse_payload(robot, data["payload"], path.name)
+        params += extra
     q, v = default_state_box(robot)
     states = data.get("states") or {}
     if "q" in states:
         q = _check_range("q", states["q"], robot.nv)
     if "v" in states:
         v = _check_range("v", states["v"], robot.nv)
-    return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v)
+    return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v, payload=payload)
 
 
 __all__ += ["default_state_box", "valid_parameter_names"]
