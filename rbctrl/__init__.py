@@ -7,14 +7,24 @@ The pipeline, one sub-package per step (each imports only from those to its left
 
 with ``errors``, ``_version`` and ``core`` (io, checks, progress) at the ground.
 
+The public API reads like the pipeline::
+
+    robot = rbctrl.Robot.from_urdf("arm.urdf", package_dirs=["..."])   # or Robot.from_name
+    design = rbctrl.design(robot, uncertainty=rbctrl.load_spec(robot, "arm.toml"))
+    design.K, design.gamma, design.certificate, design.polytope, design.controllers
+    design.simulate("step").plot()                       # rbctrl's K, PD (and the paper's K)
+    design.save("design.json"); rbctrl.Design.load("design.json")
+
 Sign convention, used everywhere: e = θᵈ − θ, x = [e; ė], u = −K x.
 """
 
 from __future__ import annotations
 
 from rbctrl._version import __version__
+from rbctrl.control import named as controllers
 from rbctrl.control.baselines import PAPER_K, closed_loop_gamma, pd_gain
 from rbctrl.control.controller import ComputedTorque, closed_loop_poles
+from rbctrl.control.named import Controller
 from rbctrl.errors import (
     DesignFileError,
     DivergenceError,
@@ -64,14 +74,18 @@ from rbctrl.synthesis.worstcase import WorstCase, worst_case
 from rbctrl.uncertainty.sampling import ErrorModelSamples, sample_error_models
 from rbctrl.uncertainty.spec import UncertainParameter, UncertaintySpec, default_spec, load_spec
 from rbctrl.urdf_safety.checks import UrdfReport, validate_urdf
-from rbctrl.workflow.design import Design, run_design
+from rbctrl.workflow.api import Certificate, Design, design
+from rbctrl.workflow.design import run_design
 from rbctrl.workflow.design_file import LoadedDesign, load_design
+from rbctrl.workflow.experiment import Simulation, run_experiment
 from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 from rbctrl.workflow.runner import run_animate, run_simulate
 
 __all__ = [
+    "Certificate",
     "Circle",
     "ComputedTorque",
+    "Controller",
     "CutSynthesisResult",
     "Design",
     "DesignFileError",
@@ -104,6 +118,7 @@ __all__ = [
     "SampledDataWarning",
     "ScenarioCertificate",
     "SensorNoise",
+    "Simulation",
     "SimulationError",
     "SimulationResult",
     "SolverError",
@@ -131,9 +146,11 @@ __all__ = [
     "claims",
     "closed_loop_gamma",
     "closed_loop_poles",
+    "controllers",
     "coverage",
     "dask_executor",
     "default_spec",
+    "design",
     "error_model",
     "export_animation",
     "export_design_plants",
@@ -151,6 +168,7 @@ __all__ = [
     "run_circle",
     "run_design",
     "run_disturbance",
+    "run_experiment",
     "run_monte_carlo",
     "run_simulate",
     "run_step",

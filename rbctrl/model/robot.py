@@ -109,6 +109,12 @@ class Robot:
         Raises:
             UrdfError: The file fails validation (see :mod:`rbctrl.urdf_safety.checks`).
             ModelError: Branching tree without ``tip``, unknown joints, singular M.
+
+        Examples:
+            >>> from rbctrl.model.catalogue import bundled_dir
+            >>> robot = Robot.from_urdf(bundled_dir() / "rr_planar.urdf", tip="tip")
+            >>> robot.nv, robot.joint_names
+            (2, ('joint1', 'joint2'))
         """
         src = load_urdf(path, package_dirs=package_dirs, locked_joints=locked_joints, tip=tip)
         robot = cls(

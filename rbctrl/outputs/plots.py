@@ -2,7 +2,8 @@
 
 Figures are built on :class:`matplotlib.figure.Figure` with an Agg canvas (no global
 pyplot state) and written atomically (temporary file in the target folder, then
-``os.replace``). Every function returns the path written.
+``os.replace``). Every ``plot_*`` function returns the path written; the ``*_figure``
+function of the same figure returns the :class:`~matplotlib.figure.Figure` instead.
 """
 
 from __future__ import annotations
@@ -17,11 +18,16 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
 __all__ = [
+    "circle_figure",
+    "disturbance_error_figure",
+    "disturbance_torque_figure",
+    "monte_carlo_figure",
     "plot_circle",
     "plot_disturbance_error",
     "plot_disturbance_torque",
     "plot_monte_carlo",
     "plot_step",
+    "step_figure",
 ]
 
 
@@ -49,7 +55,7 @@ def _joint_panels(n: int, title: str):
     return fig, axes
 
 
-def _per_joint(exp, key: str, ylabel: str, title: str, path, reference: bool = False):
+def _per_joint(exp, key: str, ylabel: str, title: str, reference: bool = False) -> Figure:
     runs = exp.runs
     n = next(iter(runs.values())).v.shape[1]
     fig, axes = _joint_panels(n, title)
@@ -65,25 +71,45 @@ def _per_joint(exp, key: str, ylabel: str, title: str, path, reference: bool = F
         ax.set_ylabel(f"{ylabel} {i + 1}")
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best")
-    return _save(fig, path)
+    return fig
+
+
+def step_figure(exp) -> Figure:
+    """Joint positions of the step response (Fig. 3)."""
+    return _per_joint(exp, "q", "θ [rad] joint", "Step response", reference=True)
+
+
+def disturbance_error_figure(exp) -> Figure:
+    """Joint errors under the disturbance torque (Fig. 5)."""
+    return _per_joint(exp, "e", "e [rad] joint", "Disturbance rejection: joint error")
+
+
+def disturbance_torque_figure(exp) -> Figure:
+    """Joint torques under the disturbance torque (Fig. 6)."""
+    return _per_joint(exp, "tau", "τ [N·m] joint", "Disturbance rejection: torque")
 
 
 def plot_step(exp, path) -> Path:
-    """Joint positions of the step response (Fig. 3)."""
-    return _per_joint(exp, "q", "θ [rad] joint", "Step response", path, reference=True)
+    """:func:`step_figure` as a PNG file."""
+    return _save(step_figure(exp), path)
 
 
 def plot_disturbance_error(exp, path) -> Path:
-    """Joint errors under the disturbance torque (Fig. 5)."""
-    return _per_joint(exp, "e", "e [rad] joint", "Disturbance rejection: joint error", path)
+    """:func:`disturbance_error_figure` as a PNG file."""
+    return _save(disturbance_error_figure(exp), path)
 
 
 def plot_disturbance_torque(exp, path) -> Path:
-    """Joint torques under the disturbance torque (Fig. 6)."""
-    return _per_joint(exp, "tau", "τ [N·m] joint", "Disturbance rejection: torque", path)
+    """:func:`disturbance_torque_figure` as a PNG file."""
+    return _save(disturbance_torque_figure(exp), path)
 
 
 def plot_circle(exp, robot, path) -> Path:
+    """:func:`circle_figure` as a PNG file."""
+    return _save(circle_figure(exp, robot), path)
+
+
+def circle_figure(exp, robot) -> Figure:
     """Workspace path in the circle's plane (Fig. 4a) and polar tracking error (Fig. 4b)."""
     s = exp.settings
     c, a1, a2 = (np.asarray(s[k], float) for k in ("center_m", "axis1", "axis2"))
@@ -117,10 +143,15 @@ def plot_circle(exp, robot, path) -> Path:
     ax.grid(True, alpha=0.3)
     pol.set_title("Workspace tracking error [mm] vs path angle")
     pol.legend(loc="lower left", bbox_to_anchor=(0.9, 0.0))
-    return _save(fig, path)
+    return fig
 
 
 def plot_monte_carlo(mc, path) -> Path:
+    """:func:`monte_carlo_figure` as a PNG file."""
+    return _save(monte_carlo_figure(mc), path)
+
+
+def monte_carlo_figure(mc) -> Figure:
     """Joint positions of every sampled plant per controller (Fig. 7)."""
     names = list(mc.q)
     n = mc.q_ref.shape[1]
@@ -136,4 +167,4 @@ def plot_monte_carlo(mc, path) -> Path:
                 ax.set_title(f"{name}: {mc.q[name].shape[0]} plants")
             if i == n - 1:
                 ax.set_xlabel("time [s]")
-    return _save(fig, path)
+    return fig

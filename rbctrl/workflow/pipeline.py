@@ -29,9 +29,12 @@ def load_robot_and_spec(robot_name, uncertainty=None) -> tuple[Robot, Uncertaint
     """The robot and its uncertainty spec.
 
     The spec is the given file, else ``<urdf stem>.uncertainty.toml`` beside the URDF (the
-    bundled RR arm ships Table 1 there), else :func:`rbctrl.uncertainty.spec.default_spec`.
+    bundled RR arm ships Table 1 there), else :func:`rbctrl.uncertainty.spec.default_spec`;
+    an :class:`~rbctrl.uncertainty.spec.UncertaintySpec` is used as given.
     """
     robot = robot_name if isinstance(robot_name, Robot) else Robot.from_name(robot_name)
+    if isinstance(uncertainty, UncertaintySpec):
+        return robot, uncertainty
     if uncertainty is None:
         if isinstance(robot_name, Robot):
             beside = robot.urdf_path.with_suffix(".uncertainty.toml")
