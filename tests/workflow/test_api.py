@@ -156,3 +156,22 @@ def test_examples_run_as_doctests(obj):
     for t in tests:
         runner.run(t)
     assert runner.failures == 0
+
+
+def test_urdf_to_plotted_step_in_four_calls(tmp_path):
+    """From a URDF path and a TOML path, three statements give a certified K and Fig. 3."""
+    from rbctrl.model.catalogue import bundled_dir
+
+    urdf = bundled_dir() / "rr_planar.urdf"
+    robot = rbctrl.Robot.from_urdf(urdf, package_dirs=[urdf.parent])
+    design = rbctrl.design(robot, uncertainty=urdf.with_suffix(".uncertainty.toml"))
+    fig = design.simulate("step").plot()
+    assert design.certified and len(fig.axes) == robot.nv
+    assert {p.name for p in design.uncertainty.spec.parameters} == {
+        "link1.mass",
+        "link2.mass",
+        "joint1.friction",
+        "joint2.friction",
+        "joint1.damping",
+        "joint2.damping",
+    }
