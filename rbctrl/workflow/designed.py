@@ -40,7 +40,7 @@ HINF = "hinf"
 class Design:
     """A robust H∞ computed-torque design: K, γ, certificate, polytope, controllers.
 
-    Build one with :func:`design` or :meth:`Design.load`; never mutated.
+    Build one with :func:`rbctrl.design` or :meth:`Design.load`; never mutated.
 
     Attributes
     ----------
@@ -106,21 +106,36 @@ class Design:
         Raises
         ------
         DesignFileError
-            Unreadable file, missing keys, non-finite gains, or another robot.
+            Unreadable file, missing keys (the polytope's vertices and the verification
+            block included), non-finite gains or vertices, or another robot.
         """
         loaded = load_design(path)
         data = loaded.data
         poly = data.get("polytope") or {}
-        vertices = tuple(
-            Vertex(*(np.array(v[k], dtype=float) for k in ("A", "B", "B1")))
-            for v in poly.get("vertices", ())
-        )
+        n = loaded.robot.nv
+        try:
+            vertices = tuple(
+                Vertex(*(np.array(v[k], dtype=float) for k in ("A", "B", "B1")))
+                for v in poly["vertices"]
+            )
+            shapes_ok = vertices and all(
+                v.A.shape == (2 * n, 2 * n) and v.B.shape == v.B1.shape == (2 * n, n)
+                for v in vertices
+            )
+            if not shapes_ok or not all(np.isfinite(v.A).all() for v in vertices):
+                raise ValueError(f"need finite vertices for {n} joints")
+            cert = Certificate.from_dict(data)
+        except (KeyError, TypeError, ValueError) as exc:
+            raise DesignFileError(
+                f"{path}: polytope vertices or verification unreadable ({exc!r})",
+                value=str(path),
+            ) from exc
         return cls(
             loaded.robot,
             Controller(HINF, loaded.gains[HINF]),
             tuple(Controller(k, K) for k, K in loaded.gains.items() if k != HINF),
             Polytope(poly.get("method", "unknown"), vertices, poly.get("description", "")),
-            Certificate.from_dict(data),
+            cert,
             data,
             None,
             loaded.path,

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import rbctrl
+from rbctrl.core.io import write_json
 from rbctrl.errors import DesignFileError, InvalidInputError
 from rbctrl.workflow import api, certificate, designed, experiment
 from rbctrl.workflow.design import run_design
@@ -175,3 +176,26 @@ def test_urdf_to_plotted_step_in_four_calls(tmp_path):
         "joint1.damping",
         "joint2.damping",
     }
+
+
+@pytest.mark.parametrize(
+    ("block", "key", "value"),
+    [
+        ("verification", "fresh_samples", None),
+        ("verification", "vertex_hinf_norms", "many"),
+        ("polytope", "vertices", []),
+        ("polytope", "vertices", [{"A": [[1.0]], "B": [[0.0]], "B1": [[0.0]]}]),
+    ],
+)
+def test_load_refuses_a_broken_certificate_or_polytope(quick_design, tmp_path, block, key, value):
+    """A design.json whose verification block or vertices are missing or mis-shaped raises
+    DesignFileError naming the file, not a KeyError."""
+    data = quick_design.to_dict()
+    if value is None:
+        del data[block][key]
+    else:
+        data[block][key] = value
+    path = tmp_path / "broken.json"
+    write_json(path, data)
+    with pytest.raises(DesignFileError, match="broken.json: polytope vertices or verification"):
+        rbctrl.Design.load(path)
