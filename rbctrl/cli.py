@@ -1,7 +1,8 @@
 """The ``rbctrl`` command: a thin layer over the same functions the notebooks call.
 
 Every error prints one line on stderr and exits with status 2 (no traceback; set
-``RBCTRL_DEBUG=1`` to see one). Output files are written atomically.
+``RBCTRL_DEBUG=1`` to see one). ``simulate`` exits with 3 when it ran and wrote its
+results but rbctrl's K diverged or failed a claim. Output files are written atomically.
 """
 
 from __future__ import annotations
@@ -163,9 +164,10 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
-    from rbctrl.workflow.runner import run_simulate
+    from rbctrl.experiments.summary import summary_table
+    from rbctrl.workflow.runner import EXIT_CLAIM_FAILED, run_simulate
 
-    run_simulate(
+    sim = run_simulate(
         args.design,
         experiment=args.experiment,
         plants=args.plants,
@@ -175,8 +177,9 @@ def _simulate(args) -> int:
         out=args.out,
         verbose=True,
     )
+    print(summary_table(sim.results))
     print(f"wrote {args.out / 'results.json'} and {args.out / 'figures'}")
-    return 0
+    return 0 if sim.results["outcome"]["ok"] else EXIT_CLAIM_FAILED
 
 
 def _animate(args) -> int:

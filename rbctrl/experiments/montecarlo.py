@@ -15,7 +15,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbctrl.control.controller import ComputedTorque
+from rbctrl.errors import DivergenceError
 from rbctrl.experiments.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.experiments.claims import Divergence
 from rbctrl.experiments.metrics import compute_metrics
 from rbctrl.experiments.setup import build_controllers, jsonable, start_or, step_goal
 from rbctrl.simulation.simulator import simulate
@@ -26,7 +28,11 @@ __all__ = ["MonteCarloResult", "run_monte_carlo"]
 
 @dataclass(frozen=True)
 class MonteCarloResult:
-    """Step responses of many plants, per controller (q: (plants, samples, nv) [rad])."""
+    """Step responses of many plants, per controller (q: (plants, samples, nv) [rad]).
+
+    A controller that diverges on any plant is left out of ``q`` and ``metrics`` and
+    recorded in ``diverged`` (first diverging plant's time, how many plants diverged).
+    """
 
     t: np.ndarray
     q: Mapping[str, np.ndarray]
@@ -35,12 +41,14 @@ class MonteCarloResult:
     metrics: Mapping[str, dict]
     settings: Mapping[str, object] = field(default_factory=dict)
     name: str = "monte_carlo"
+    diverged: Mapping[str, Divergence] = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return {
             "experiment": self.name,
             "settings": jsonable(self.settings),
             "metrics": jsonable(self.metrics),
+            "diverged": {k: d.to_dict() for k, d in self.diverged.items()},
         }
 
 
@@ -50,20 +58,32 @@ def _mc_task(job: dict) -> dict:
     out = {}
     for name, K in job["gains"].items():
         ctrl = ComputedTorque(robot, np.asarray(K), saturate=job["saturate"], name=name)
-        res = simulate(
-            plant,
-            ctrl,
-            JointStep(job["q0"], job["goal"]),
-            duration=job["duration"],
-            dt=job["dt"],
-            q0=job["q0"],
-            v0=np.zeros(robot.nv),
-            seed=job["seed"],
-            friction=job["friction"],
-        )
+        try:
+            res = _simulate_plant(plant, ctrl, job)
+        except DivergenceError as exc:
+            out[name] = (
+                None,
+                {"time": float(exc.context.get("time", np.nan)), "reason": exc.message},
+            )
+            continue
         met = compute_metrics(res, step=(job["q0"], job["goal"]))
         out[name] = (res.q[:: job["keep_every"]].copy(), met.to_dict())
     return out
+
+
+def _simulate_plant(plant, ctrl, job):
+    """The step response of one controller on one plant."""
+    return simulate(
+        plant,
+        ctrl,
+        JointStep(job["q0"], job["goal"]),
+        duration=job["duration"],
+        dt=job["dt"],
+        q0=job["q0"],
+        v0=np.zeros(plant.nv),
+        seed=job["seed"],
+        friction=job["friction"],
+    )
 
 
 def run_monte_carlo(
@@ -121,6 +141,14 @@ def run_monte_carlo(
         label="monte carlo",
     )
     t = (np.arange(round(duration / dt) + 1) * dt)[::keep_every]
+    diverged = {}
+    for n in names:
+        bad = [(k, o[n][1]) for k, o in enumerate(out) if o[n][0] is None]
+        if bad:
+            k, info = bad[0]
+            reason = f"{len(bad)} of {len(out)} plants diverged; plant {k}: {info['reason']}"
+            diverged[n] = Divergence("monte_carlo", n, info["time"], reason)
+    names = [n for n in names if n not in diverged]
     q = {n: np.stack([o[n][0] for o in out]) for n in names}
     metrics = {}
     for n in names:
@@ -128,6 +156,7 @@ def run_monte_carlo(
         per = [o[n][1] for o in out]
         metrics[n] = {
             "dispersion_std_max_rad": float(std.max()),
+            "dispersion_std_per_joint_rad": std.max(axis=0).tolist(),
             "dispersion_spread_max_rad": float((q[n].max(0) - q[n].min(0)).max()),
             "final_std_rad": std[-1].tolist(),
             "rms_error_mean_rad": float(np.mean([p["rms_error"] for p in per])),
@@ -149,4 +178,4 @@ def run_monte_carlo(
     }
     masses = tuple(dict(s.mass_scale) for s in specs)
     q_ref = np.tile(goal, (t.size, 1))
-    return MonteCarloResult(t, q, q_ref, masses, metrics, settings)
+    return MonteCarloResult(t, q, q_ref, masses, metrics, settings, diverged=diverged)

@@ -4,20 +4,19 @@ Every experiment takes ``gains``, a mapping controller name → K (shape (n, 2n)
 e.g. ``{"hinf": K_hinf, "pd": pd_gain(n), "paper": PAPER_K}``, runs each on the same
 plant and returns a frozen result whose ``to_dict()`` is JSON-ready.
 
-Choices (documented here once):
+Sizes: start pose, step, circle and disturbance follow the arm-scaled rule of
+:mod:`rbctrl.experiments.scaling` (the paper's values on the paper's RR arm). Fixed choices:
 
-* Start configuration: θ = 0 for a planar RR arm (fully extended, as in the paper);
-  for other arms the best-conditioned tip Jacobian (largest σ_min) among the neutral
-  configuration and 64 seeded draws within ±1.5 rad of it (:func:`start_configuration`).
-* Step (Fig. 3): θᵈ = θ₀ + [π/60, π/36, π/60, …] [rad] at t = 0, plant at rest at θ₀.
-* Circle (Fig. 4): planar RR arm — centre 0.6 (l₁ + l₂) along the extended arm (0.3 m
-  for the paper's arm), radius 0.2 (l₁ + l₂) (0.1 m), in the arm plane, period 4 s,
-  two turns; other arms — radius 0.1 m in the vertical plane facing the base through the
-  start tip position, which the circle passes through at t = 0. The plant starts on the
-  reference (θᵈ(0), θ̇ᵈ(0)). Sensor noise on: σ_θ = 5·10⁻⁴ rad, σ_θ̇ = 5·10⁻³ rad/s.
-* Disturbance (Figs. 5, 6): at rest at θ₀, τ_d = 1 N·m on every joint from t = 0.1 s.
+* Step (Fig. 3): θᵈ = θ₀ ⊕ Δθ at t = 0, plant at rest at θ₀.
+* Circle (Fig. 4): period 4 s, two turns; the plant starts on the reference
+  (θᵈ(0), θ̇ᵈ(0)). Sensor noise on: σ_θ = 5·10⁻⁴ rad, σ_θ̇ = 5·10⁻³ rad/s.
+* Disturbance (Figs. 5, 6): at rest at θ₀, τ_d on every joint from t = 0.1 s.
 * Monte Carlo (Fig. 7): every link mass scaled by s ~ N(1, 0.01²) (1 % standard
   deviation), independently per plant, step input, no noise.
+
+A controller whose run diverges (:class:`~rbctrl.errors.DivergenceError`) is a result:
+it is left out of ``runs`` and ``metrics`` and recorded in ``diverged``
+(:class:`~rbctrl.experiments.claims.Divergence`); the other controllers still run.
 """
 
 from __future__ import annotations
@@ -27,8 +26,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rbctrl.errors import DivergenceError
+from rbctrl.experiments.claims import Divergence, claims
 from rbctrl.experiments.metrics import Metrics, compute_metrics
 from rbctrl.experiments.montecarlo import MonteCarloResult, run_monte_carlo
+from rbctrl.experiments.scaling import ACCEL_BUDGET, DISTURBANCE_FRACTION, disturbance_for
 from rbctrl.experiments.setup import (
     build_controllers,
     default_circle,
@@ -43,6 +45,7 @@ from rbctrl.simulation.trajectories import Hold, JointStep
 
 __all__ = [
     "CIRCLE_NOISE",
+    "Divergence",
     "ExperimentResult",
     "MonteCarloResult",
     "claims",
@@ -61,19 +64,21 @@ CIRCLE_NOISE = SensorNoise(sigma_q=5e-4, sigma_v=5e-3)
 
 @dataclass(frozen=True)
 class ExperimentResult:
-    """Runs and metrics of one experiment, per controller name."""
+    """Runs and metrics of one experiment, per controller name (diverged ones apart)."""
 
     name: str
     runs: Mapping[str, SimulationResult]
     metrics: Mapping[str, Metrics]
     settings: Mapping[str, object] = field(default_factory=dict)
+    diverged: Mapping[str, Divergence] = field(default_factory=dict)
 
     def to_dict(self) -> dict:
-        """``{"experiment", "settings", "metrics": {controller: {...}}}``."""
+        """``{"experiment", "settings", "metrics": {controller: {...}}, "diverged": {...}}``."""
         return {
             "experiment": self.name,
             "settings": jsonable(self.settings),
             "metrics": {k: m.to_dict() for k, m in self.metrics.items()},
+            "diverged": {k: d.to_dict() for k, d in self.diverged.items()},
         }
 
 
@@ -89,9 +94,15 @@ def _experiment(name, robot, gains, traj, settings, opts, *, metric_kw=None, res
     plant = robot if plant is None else plant
     if rest_at is not None:
         kw.update(q0=rest_at, v0=np.zeros(robot.nv))
-    runs = {k: simulate(plant, c, traj, **opts, **kw) for k, c in ctrls.items()}
+    runs, diverged = {}, {}
+    for k, c in ctrls.items():
+        try:
+            runs[k] = simulate(plant, c, traj, **opts, **kw)
+        except DivergenceError as exc:
+            t = float(exc.context.get("time", np.nan))
+            diverged[k] = Divergence(name, k, t, exc.message)
     mets = {k: compute_metrics(r, robot, **(metric_kw or {})) for k, r in runs.items()}
-    return ExperimentResult(name, runs, mets, settings)
+    return ExperimentResult(name, runs, mets, settings, diverged)
 
 
 def run_step(
@@ -110,11 +121,13 @@ def run_step(
 ) -> ExperimentResult:
     """Step response (Fig. 3): at rest at θ₀, θᵈ jumps to ``goal`` at t = 0."""
     opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
-    q0 = start_or(robot, q0)
+    q0, given = start_or(robot, q0), goal is not None
     goal = step_goal(robot, q0) if goal is None else np.asarray(goal, float)
     settings = {
         "q0": q0,
         "goal": goal,
+        "step_rad": robot.difference(q0, goal),
+        "rule": "given" if given else "min(joint range, 2 pi) / 120 and / 72 on alternate joints",
         "duration_s": duration,
         "dt_s": dt,
         "noise": noise is not None,
@@ -142,7 +155,7 @@ def run_circle(
 ) -> ExperimentResult:
     """Circular workspace path (Fig. 4): joint and workspace tracking errors."""
     opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
-    q0 = start_or(robot, q0)
+    q0, given = start_or(robot, q0), circle is not None
     circle = default_circle(robot, q0) if circle is None else circle
     duration = turns * circle.period
     t = np.arange(round(duration / dt) + 1) * dt
@@ -152,6 +165,9 @@ def run_circle(
         "axis1": circle.axis1,
         "axis2": circle.axis2,
         "radius_m": circle.radius,
+        "rule": "given"
+        if given
+        else "centre 0.6 d, radius 0.2 d from the first joint, d = |tip(q0) - first joint|",
         "phase_rad": circle.phase,
         "period_s": circle.period,
         "turns": turns,
@@ -180,10 +196,23 @@ def run_disturbance(
     """Disturbance rejection (Figs. 5, 6): at rest at θ₀, τ_d from ``t_on`` [s]."""
     opts = dict(plant=plant, saturate=saturate, dt=dt, noise=noise, seed=seed, friction=friction)
     q0 = start_or(robot, q0)
-    mag = np.ones(robot.nv) if magnitude is None else np.asarray(magnitude, float)
+    if magnitude is None:
+        scale = disturbance_for(robot, q0)
+        mag = scale.tau_d
+        sizing = {
+            "rule": f"{DISTURBANCE_FRACTION:.3g} x effort limit, scaled so that "
+            f"max|M(q0)^-1 tau_d| <= {ACCEL_BUDGET:g} rad/s^2",
+            "effort_reference_Nm": scale.reference,
+            "scale": scale.scale,
+            "accel_max_rad_s2": scale.accel,
+            "effort_stand_in_joints": list(scale.stand_in),
+        }
+    else:
+        mag, sizing = np.asarray(magnitude, float), {"rule": "given"}
     settings = {
         "q0": q0,
         "tau_d_Nm": mag,
+        **sizing,
         "t_on_s": t_on,
         "duration_s": duration,
         "dt_s": dt,
@@ -201,46 +230,3 @@ def run_disturbance(
         duration=duration,
         disturbance=tau_d,
     )
-
-
-def claims(*, circle=None, disturbance=None, monte_carlo=None, hinf="hinf", pd="pd") -> dict:
-    """The paper's three claims as ratios pd_metric / hinf_metric (> 1: claim holds).
-
-    * circle: H∞ tracks the circle better — workspace RMS error [m];
-    * disturbance: H∞ rejects the disturbance better — max joint error [rad];
-    * monte_carlo: H∞ disperses less under mass variation — max across-plant std [rad].
-    """
-    out = {}
-
-    def add(key, metric, a, b):
-        ratio = a / b if b > 0 else np.inf
-        out[key] = {
-            "metric": metric,
-            "pd": a,
-            "hinf": b,
-            "ratio": float(ratio),
-            "holds": bool(ratio > 1.0),
-        }
-
-    if circle is not None:
-        add(
-            "circle_tracking",
-            "workspace_rms_m",
-            circle.metrics[pd].workspace_rms,
-            circle.metrics[hinf].workspace_rms,
-        )
-    if disturbance is not None:
-        add(
-            "disturbance_rejection",
-            "max_error_rad",
-            disturbance.metrics[pd].max_error,
-            disturbance.metrics[hinf].max_error,
-        )
-    if monte_carlo is not None:
-        add(
-            "mass_dispersion",
-            "dispersion_std_max_rad",
-            monte_carlo.metrics[pd]["dispersion_std_max_rad"],
-            monte_carlo.metrics[hinf]["dispersion_std_max_rad"],
-        )
-    return out

@@ -16,13 +16,14 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.core.io import read_json, write_atomic, write_json
 from rbctrl.errors import DesignFileError, SimulationError
+from rbctrl.experiments.claims import claims
 from rbctrl.experiments.scenarios import (
-    claims,
     run_circle,
     run_disturbance,
     run_monte_carlo,
     run_step,
 )
+from rbctrl.experiments.summary import outcome
 from rbctrl.outputs.animation import ExportInfo, Track, export_animation
 from rbctrl.outputs.plots import (
     plot_circle,
@@ -33,7 +34,17 @@ from rbctrl.outputs.plots import (
 )
 from rbctrl.workflow.design_file import LoadedDesign, load_design
 
-__all__ = ["EXPERIMENTS", "SimulationRun", "results_metrics", "run_animate", "run_simulate"]
+__all__ = [
+    "EXIT_CLAIM_FAILED",
+    "EXPERIMENTS",
+    "SimulationRun",
+    "results_metrics",
+    "run_animate",
+    "run_simulate",
+]
+
+#: Exit status of ``rbctrl simulate`` when it ran but rbctrl's K diverged or failed a claim.
+EXIT_CLAIM_FAILED = 3
 
 EXPERIMENTS = ("step", "circle", "disturbance", "montecarlo")
 #: Controller colours in figures and animations (H∞ solid, baselines as ghosts).
@@ -128,22 +139,48 @@ def run_simulate(
     return SimulationRun(loaded, exps, results)
 
 
+#: Keys of a controller's entry in results.json (None where the run diverged).
+ENTRY_KEYS = (
+    "rms_error",
+    "max_error",
+    "settling_time",
+    "overshoot_percent",
+    "peak_torque",
+    "rms_torque",
+)
+
+
+def _entries(name: str, exp) -> dict:
+    """Controller → results.json entry of one experiment; diverged ones share the keys."""
+    d = exp.to_dict()
+    if name == "monte_carlo":
+        body = {
+            c: {**m, "dispersion": m["dispersion_std_max_rad"]} for c, m in d["metrics"].items()
+        }
+    else:
+        body = {c: results_metrics(m, workspace=name == "circle") for c, m in d["metrics"].items()}
+    template = next(iter(body.values()), None)
+    keys = list(template) if template else list(ENTRY_KEYS)
+    body = {c: {**e, "diverged": False} for c, e in body.items()}
+    for c, div in d["diverged"].items():
+        body[c] = {**dict.fromkeys(keys), **div}
+    body["settings"] = d["settings"]
+    return body
+
+
 def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dict:
-    body = {}
-    for name, exp in exps.items():
-        if name == "monte_carlo":
-            body[name] = {
-                ctrl: {**m, "dispersion": m["dispersion_std_max_rad"]}
-                for ctrl, m in exp.to_dict()["metrics"].items()
-            }
-            body[name]["settings"] = exp.to_dict()["settings"]
-        else:
-            d = exp.to_dict()
-            body[name] = {
-                ctrl: results_metrics(m, workspace=name == "circle")
-                for ctrl, m in d["metrics"].items()
-            }
-            body[name]["settings"] = d["settings"]
+    body = {name: _entries(name, exp) for name, exp in exps.items()}
+    divergences = [
+        {"experiment": name, "controller": c, **div.to_dict()}
+        for name, exp in exps.items()
+        for c, div in exp.diverged.items()
+    ]
+    verdicts = claims(
+        circle=exps.get("circle"),
+        disturbance=exps.get("disturbance"),
+        monte_carlo=exps.get("monte_carlo"),
+        joint_names=list(loaded.robot.joint_names),
+    )
     return {
         "rbctrl_version": __version__,
         "robot": loaded.data["robot"]["name"],
@@ -151,11 +188,9 @@ def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dic
         "seed": seed,
         "quick": quick,
         "experiments": body,
-        "claims": claims(
-            circle=exps.get("circle"),
-            disturbance=exps.get("disturbance"),
-            monte_carlo=exps.get("monte_carlo"),
-        ),
+        "claims": verdicts,
+        "divergences": divergences,
+        "outcome": outcome(divergences, verdicts),
     }
 
 
@@ -170,6 +205,8 @@ def _write(out: Path, robot, exps: dict, results: dict) -> None:
         "monte_carlo": [("monte_carlo.png", plot_monte_carlo)],
     }
     for name, exp in exps.items():
+        if not (exp.q if name == "monte_carlo" else exp.runs):
+            continue  # every controller diverged: nothing to draw
         if name == "circle":
             plot_circle(exp, robot, figs / "circle.png")
         for fname, fn in plotters.get(name, []):

@@ -1,0 +1,148 @@
+"""The paper's three claims, judged joint by joint, and diverged runs as results.
+
+For a claim with per-joint metric m_i (smaller is better) rbctrl's K ("hinf") is *no
+worse* on joint i when m_i^hinf ≤ m_i^pd (1 + 10⁻⁹) + 10⁻¹⁵. The verdict is
+
+* ``"holds"`` — no worse on every joint;
+* ``"mixed"`` — no worse on some joints, worse on the others (``worse_joints`` names them);
+* ``"fails"`` — worse on every joint, or rbctrl's K diverged in that experiment
+  (``hinf_diverged``); a diverged PD baseline counts as worse than any finite run.
+
+The per-joint ratios r_i = m_i^pd / m_i^hinf (> 1: rbctrl better; 0/0 → 1) are kept,
+with ``ratio`` = min_i r_i (the worst joint) and ``pd``/``hinf`` = max_i m_i.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["CLAIMS", "Divergence", "claims", "judge"]
+
+#: claim key → (experiment, per-joint metric, unit, what the claim says).
+CLAIMS = {
+    "circle_tracking": ("circle", "rms_error", "rad", "rbctrl's K tracks the circle better"),
+    "disturbance_rejection": (
+        "disturbance",
+        "max_error",
+        "rad",
+        "rbctrl's K rejects the disturbance better",
+    ),
+    "mass_dispersion": (
+        "monte_carlo",
+        "dispersion_std_per_joint_rad",
+        "rad",
+        "rbctrl's K disperses less under mass variation",
+    ),
+}
+
+
+@dataclass(frozen=True)
+class Divergence:
+    """A controller whose run diverged: when [s], why, and in which experiment."""
+
+    experiment: str
+    controller: str
+    time: float
+    reason: str
+
+    def message(self) -> str:
+        """One line, e.g. ``"pd diverged at t = 0.19 s in disturbance"``."""
+        return f"{self.controller} diverged at t = {self.time:.3g} s in {self.experiment}"
+
+    def to_dict(self) -> dict:
+        return {
+            "diverged": True,
+            "time_s": float(self.time),
+            "reason": self.reason,
+            "message": self.message(),
+        }
+
+
+def _no_worse(h: float, p: float) -> bool:
+    return bool(h <= p * (1 + 1e-9) + 1e-15)
+
+
+def judge(pd, hinf, joint_names, *, metric: str, unit: str) -> dict:
+    """Per-joint verdict of one claim from per-joint metrics (None: that run diverged)."""
+    names = list(joint_names)
+    base = {"metric": metric, "unit": unit, "joints": names}
+    if hinf is None:
+        return {
+            **base,
+            "verdict": "fails",
+            "holds": False,
+            "hinf_diverged": True,
+            "pd_diverged": pd is None,
+            "worse_joints": names,
+            "pd": None if pd is None else float(np.max(pd)),
+            "hinf": None,
+            "ratio": 0.0,
+            "pd_per_joint": None if pd is None else [float(x) for x in pd],
+            "hinf_per_joint": None,
+            "ratio_per_joint": None,
+        }
+    h = np.asarray(hinf, float)
+    p = np.full_like(h, np.inf) if pd is None else np.asarray(pd, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.where(h > 0, p / np.where(h > 0, h, 1.0), np.where(p > 0, np.inf, 1.0))
+    ok = [_no_worse(a, b) for a, b in zip(h, p)]
+    worse = [n for n, good in zip(names, ok) if not good]
+    verdict = "holds" if all(ok) else ("fails" if not any(ok) else "mixed")
+    return {
+        **base,
+        "verdict": verdict,
+        "holds": verdict == "holds",
+        "hinf_diverged": False,
+        "pd_diverged": pd is None,
+        "worse_joints": worse,
+        "pd": float(np.max(p)),
+        "hinf": float(np.max(h)),
+        "ratio": float(np.min(r)),
+        "pd_per_joint": None if pd is None else [float(x) for x in p],
+        "hinf_per_joint": [float(x) for x in h],
+        "ratio_per_joint": [float(x) for x in r],
+    }
+
+
+def _per_joint(exp, ctrl: str, metric: str):
+    """Per-joint metric of ``ctrl`` in ``exp``, or None when that run diverged."""
+    m = exp.metrics.get(ctrl)
+    if m is None:
+        return None
+    if isinstance(m, dict):
+        return m[metric]
+    return getattr(m, f"{metric}_per_joint")
+
+
+def claims(
+    *, circle=None, disturbance=None, monte_carlo=None, hinf="hinf", pd="pd", joint_names=None
+) -> dict:
+    """The paper's claims judged per joint (module docstring), one dict per claim.
+
+    Each experiment result needs ``metrics`` (controller → metrics; a diverged controller
+    is absent from it). The circle's verdict uses the joint RMS error [rad] and also
+    records the tip's workspace RMS error (``workspace_rms_m``: pd, hinf [m]).
+    """
+    exps = {"circle": circle, "disturbance": disturbance, "monte_carlo": monte_carlo}
+    out = {}
+    for key, (name, metric, unit, text) in CLAIMS.items():
+        exp = exps[name]
+        if exp is None or not all(c in exp.metrics or c in _diverged(exp) for c in (hinf, pd)):
+            continue
+        h, p = _per_joint(exp, hinf, metric), _per_joint(exp, pd, metric)
+        n = len(h if h is not None else p if p is not None else joint_names or [])
+        names = [f"joint {i + 1}" for i in range(n)] if joint_names is None else joint_names
+        verdict = judge(p, h, names, metric=metric, unit=unit)
+        out[key] = {"claim": text, "experiment": name, **verdict}
+        if name == "circle":
+            out[key]["workspace_rms_m"] = {
+                c: (None if c not in exp.metrics else float(exp.metrics[c].workspace_rms))
+                for c in (pd, hinf)
+            }
+    return out
+
+
+def _diverged(exp) -> dict:
+    return dict(getattr(exp, "diverged", {}) or {})

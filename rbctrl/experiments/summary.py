@@ -1,0 +1,82 @@
+"""What ``rbctrl simulate`` tells the user at the end: the outcome and a short table.
+
+The outcome is failed (``ok`` False) when rbctrl's K ("hinf") diverged in an experiment
+or a claim's verdict is ``"fails"`` (:mod:`rbctrl.experiments.claims`); "mixed" claims
+and diverged baselines are reported but do not fail the run.
+"""
+
+from __future__ import annotations
+
+__all__ = ["HEADLINES", "outcome", "summary_table"]
+
+#: Experiment → (results.json key, label with unit, factor to that unit).
+HEADLINES = {
+    "step": ("settling_time", "2 % settling time [s]", 1.0),
+    "circle": ("workspace_rms_error", "tip RMS error [mm]", 1e3),
+    "disturbance": ("max_error", "max joint error [rad]", 1.0),
+    "monte_carlo": ("dispersion", "max across-plant std [rad]", 1.0),
+}
+
+
+def outcome(divergences: list, verdicts: dict) -> dict:
+    """``{"ok", "hinf_diverged", "claims_failed", "claims_mixed", "messages"}``."""
+    hinf_div = [d["experiment"] for d in divergences if d["controller"] == "hinf"]
+    failed = [k for k, c in verdicts.items() if c["verdict"] == "fails"]
+    mixed = [k for k, c in verdicts.items() if c["verdict"] == "mixed"]
+    lines = [f"FAILED: rbctrl's K diverged in {e}" for e in hinf_div]
+    lines += [
+        f"FAILED: claim {k} fails on every joint"
+        for k in failed
+        if not verdicts[k]["hinf_diverged"]
+    ]
+    lines += [
+        f"mixed: claim {k} is worse on {', '.join(verdicts[k]['worse_joints'])}" for k in mixed
+    ]
+    lines += [d["message"] for d in divergences if d["controller"] != "hinf"]
+    return {
+        "ok": not (hinf_div or failed),
+        "hinf_diverged": hinf_div,
+        "claims_failed": failed,
+        "claims_mixed": mixed,
+        "messages": lines,
+    }
+
+
+def _value(entry: dict, key: str, factor: float) -> str:
+    if entry.get("diverged"):
+        return f"diverged at t = {entry['time_s']:.3g} s"
+    v = entry.get(key)
+    if isinstance(v, list):
+        v = max((x for x in v if x is not None), default=None)
+    if v is None:
+        return "never" if key == "settling_time" else "-"
+    return f"{factor * v:.3g}"
+
+
+def summary_table(results: dict) -> str:
+    """A plain-text table of a results.json dict: headline metric per experiment and
+    controller, then each claim's verdict with its worst-joint ratio PD / rbctrl."""
+    rows = [("experiment", "controller", "headline metric", "value")]
+    for name, body in results["experiments"].items():
+        key, label, factor = HEADLINES.get(name, ("max_error", "max joint error [rad]", 1.0))
+        for ctrl, entry in body.items():
+            if ctrl != "settings":
+                rows.append((name, ctrl, label, _value(entry, key, factor)))
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    if results.get("claims"):
+        lines.append("")
+        lines.append("claims (holds: rbctrl's K no worse than PD on every joint)")
+        width = max(len(k) for k in results["claims"])
+        for k, c in results["claims"].items():
+            if c["hinf_diverged"]:
+                note = "rbctrl's K diverged"
+            elif c["verdict"] == "holds":
+                note = f"worst-joint ratio PD / rbctrl {c['ratio']:.3g}"
+            else:
+                note = f"worse on {', '.join(c['worse_joints'])}"
+            lines.append(f"  {k.ljust(width)}  {c['verdict'].upper():5s}  {note}")
+    for msg in results.get("outcome", {}).get("messages", []):
+        lines.append(msg)
+    return "\n".join(lines)
