@@ -259,7 +259,9 @@ def run_animate(
         tracks, ref, exp = _monte_carlo_tracks(robot, loaded, data, keys), None, "montecarlo"
     else:
         order = [experiment] if experiment else ["circle", "step", "disturbance"]
-        exp = next((e for e in order if f"{e}/hinf/q" in keys), None)
+        present = [c for c in loaded.gains if any(f"{e}/{c}/q" in keys for e in order)]
+        lead = "hinf" if "hinf" in present else next(iter(present), "hinf")
+        exp = next((e for e in order if f"{e}/{lead}/q" in keys), None)
         if exp is None:
             raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
         tracks = [
@@ -275,7 +277,7 @@ def run_animate(
         ]
         ref = None
         if exp == "circle":
-            q_ref = data["circle/hinf/q_ref"]
+            q_ref = data[f"circle/{lead}/q_ref"]
             step = max(1, len(q_ref) // 400)
             ref = np.array([robot.frame_position(q) for q in q_ref[::step]])
     return export_animation(

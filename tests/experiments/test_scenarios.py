@@ -32,14 +32,17 @@ def test_rr_experiments_report_every_controller(rr):
     assert np.allclose(rr.frame_position(circ.runs["hinf"].q[0]), [0.4, 0, 0], atol=1e-12)
 
 
-def test_claims_are_ratios_of_the_metrics(rr):
-    """claims() reports pd / hinf of the chosen metric and holds iff the ratio exceeds 1."""
+def test_claims_are_per_joint_ratios_of_the_metrics(rr):
+    """claims() keeps pd_i / hinf_i per joint, its minimum as ratio, and holds iff every
+    joint's ratio is at least 1."""
     dist = run_disturbance(rr, GAINS, duration=0.3)
     c = claims(disturbance=dist)["disturbance_rejection"]
-    assert c["ratio"] == pytest.approx(
-        dist.metrics["pd"].max_error / dist.metrics["hinf"].max_error
-    )
-    assert c["holds"] == (c["ratio"] > 1)
+    pd, hinf = (np.array(dist.metrics[k].max_error_per_joint) for k in ("pd", "hinf"))
+    expect = [p / h if h > 0 else (np.inf if p > 0 else 1.0) for p, h in zip(pd, hinf)]
+    assert c["ratio_per_joint"] == pytest.approx(expect)
+    assert c["ratio"] == pytest.approx(min(expect))
+    assert c["pd"] == pytest.approx(dist.metrics["pd"].max_error)
+    assert c["holds"] == (min(expect) >= 1)
 
 
 def test_ur5_runs_step_circle_and_disturbance(ur5):

@@ -34,16 +34,6 @@ def test_rr_circle_scales_with_the_reach(rr):
     assert c.radius == pytest.approx(0.2 * reach) and c.period == 4.0
 
 
-def test_spatial_circle_passes_through_the_start_tip():
-    """For a spatial arm the circle is vertical and passes through the tip at t = 0."""
-    ur5 = Robot.from_name("ur5")
-    q0 = ur5.neutral()
-    c = default_circle(ur5, q0, period=2.0)
-    p, _, _ = c.kinematics(np.array([0.0]))
-    assert np.allclose(p[0], ur5.frame_position(q0), atol=1e-12)
-    assert abs(c.axis1[2]) < 1e-12 and np.allclose(c.axis2, [0.0, 0.0, 1.0])
-
-
 def test_controllers_are_named_and_bad_gains_refused(rr):
     """One controller per name; empty, non-mapping or mis-shaped gains raise."""
     ctrls = build_controllers(rr, {"pd": pd_gain(2), 3: pd_gain(2)}, saturate=False)

@@ -84,3 +84,42 @@ def test_animation_from_results(sim_dir):
     assert '<script src="http' not in html and 'href="http' not in html
     data = np.load(sim_dir / "trajectories.npz")
     assert data["circle/hinf/q"].shape[1] == 2
+
+
+def test_claims_and_outcome_are_per_joint(sim_dir):
+    """results.json carries each claim's per-joint values and verdict and the outcome."""
+    res = json.loads((sim_dir / "results.json").read_text())
+    for c in res["claims"].values():
+        assert c["verdict"] in ("holds", "mixed", "fails")
+        assert len(c["ratio_per_joint"]) == 2 and c["joints"] == ["joint1", "joint2"]
+        worse = [j for j, r in zip(c["joints"], c["ratio_per_joint"]) if r < 1 - 1e-9]
+        assert c["worse_joints"] == worse
+    assert res["outcome"]["ok"] == all(c["verdict"] != "fails" for c in res["claims"].values())
+    assert res["divergences"] == []
+    dist = res["experiments"]["disturbance"]["settings"]
+    assert dist["tau_d_Nm"] == [1.0, 1.0] and dist["scale"] == 1.0
+
+
+def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(design_path, tmp_path, capsys):
+    """With a destabilising K in design.json, simulate still writes results.json, records
+    the divergence per experiment, fails rbctrl's claims and exits with 3."""
+    from rbctrl.cli import main
+
+    data = json.loads(design_path.read_text())
+    kp, kd = 900.0, 60.0
+    data["controller"]["K"] = np.hstack([-kp * np.eye(2), -kd * np.eye(2)]).tolist()
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    out = tmp_path / "sim"
+    code = main(["simulate", str(bad), "--quick", "--plants", "2", "--out", str(out)])
+    assert code == 3
+    res = json.loads((out / "results.json").read_text())
+    for name in ("step", "circle", "disturbance", "monte_carlo"):
+        entry = res["experiments"][name]["hinf"]
+        assert entry["diverged"] is True and entry["time_s"] > 0
+        assert entry["message"].startswith("hinf diverged at t = ")
+        assert res["experiments"][name]["pd"]["diverged"] is False
+    assert set(res["outcome"]["hinf_diverged"]) == {"step", "circle", "disturbance", "monte_carlo"}
+    assert all(c["verdict"] == "fails" for c in res["claims"].values())
+    printed = capsys.readouterr().out
+    assert "FAILED: rbctrl's K diverged in disturbance" in printed
