@@ -24,7 +24,8 @@ def test_quick_demo_writes_everything(quick_demo):
 
 
 def test_quick_demo_certifies_and_reports_claims(quick_demo):
-    """The quick demo's design is certified and every claim is reported as a ratio."""
+    """The quick demo's design is certified and every claim carries its per-joint ratios,
+    the worst of which is the claim's ratio."""
     out, _ = quick_demo
     design = json.loads((out / "design.json").read_text())
     ver = design["verification"]
@@ -34,7 +35,9 @@ def test_quick_demo_certifies_and_reports_claims(quick_demo):
     claims = results["claims"]
     assert set(claims) == {"circle_tracking", "disturbance_rejection", "mass_dispersion"}
     for c in claims.values():
-        assert c["ratio"] == pytest.approx(c["pd"] / c["hinf"])
+        per = [p / h for p, h in zip(c["pd_per_joint"], c["hinf_per_joint"])]
+        assert c["ratio_per_joint"] == pytest.approx(per)
+        assert c["ratio"] == pytest.approx(min(per))
 
 
 def test_tables_sentence_is_computed_from_the_bounds():
