@@ -49,7 +49,7 @@ def _value(entry: dict, key: str, factor: float) -> str:
     if isinstance(v, list):
         v = max((x for x in v if x is not None), default=None)
     if v is None:
-        return "never" if key == "settling_time" else "-"
+        return "not settled" if key == "settling_time" else "-"
     return f"{factor * v:.3g}"
 
 

@@ -150,8 +150,9 @@ ENTRY_KEYS = (
 )
 
 
-def _entries(name: str, exp) -> dict:
-    """Controller → results.json entry of one experiment; diverged ones share the keys."""
+def _entries(name: str, exp, order) -> dict:
+    """Controller → results.json entry of one experiment, in the order of ``order``;
+    diverged ones have the same keys (None) and ``diverged``, ``time_s``, ``reason``."""
     d = exp.to_dict()
     if name == "monte_carlo":
         body = {
@@ -164,12 +165,14 @@ def _entries(name: str, exp) -> dict:
     body = {c: {**e, "diverged": False} for c, e in body.items()}
     for c, div in d["diverged"].items():
         body[c] = {**dict.fromkeys(keys), **div}
+    body = {c: body[c] for c in sorted(body, key=lambda c: order.index(c) if c in order else 1e9)}
     body["settings"] = d["settings"]
     return body
 
 
 def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dict:
-    body = {name: _entries(name, exp) for name, exp in exps.items()}
+    order = list(loaded.gains)
+    body = {name: _entries(name, exp, order) for name, exp in exps.items()}
     divergences = [
         {"experiment": name, "controller": c, **div.to_dict()}
         for name, exp in exps.items()
