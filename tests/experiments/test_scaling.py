@@ -75,3 +75,37 @@ def test_missing_effort_limits_use_twice_the_gravity_torque():
     dist = disturbance_for(robot, q0)
     g = np.max(np.abs(robot.gravity(q0)))
     assert dist.stand_in == (0,) and dist.reference[0] == pytest.approx(2 * g)
+
+
+def _corpus_arm(name, tmp_path):
+    """A corpus arm with <visual>/<collision> removed (its meshes are not committed)."""
+    import re
+    from pathlib import Path
+
+    import tomllib
+
+    corpus = Path(__file__).resolve().parents[1] / "corpus"
+    entries = tomllib.loads((corpus / "MANIFEST.toml").read_text())["entry"]
+    e = next(x for x in entries if x["name"] == name)
+    text = (corpus / e["urdf"]).read_text()
+    text = re.sub(r"<(visual|collision)\b.*?</\1>", "", text, flags=re.S)
+    path = tmp_path / Path(e["urdf"]).name
+    path.write_text(text)
+    return Robot.from_urdf(path, tip=e.get("tip"), locked_joints=e.get("lock"))
+
+
+def test_light_arm_disturbance_is_scaled_and_a_divergence_recorded(tmp_path):
+    """SO-101 (10 N·m servos, 0.48 kg): PD diverges under the paper's fixed 1 N·m, which is
+    recorded, and stays finite under the scaled τ_d, which keeps ‖M⁻¹τ_d‖_∞ at the budget."""
+    from rbctrl.control.baselines import pd_gain
+    from rbctrl.experiments.scenarios import run_disturbance
+
+    arm = _corpus_arm("therobotstudio_so101", tmp_path)
+    gains = {"pd": pd_gain(arm.nv)}
+    fixed = run_disturbance(arm, gains, magnitude=np.ones(arm.nv), duration=1.0)
+    assert "pd" in fixed.diverged and fixed.diverged["pd"].experiment == "disturbance"
+    scaled = run_disturbance(arm, gains, duration=1.0)
+    assert not scaled.diverged and np.isfinite(scaled.metrics["pd"].max_error)
+    s = scaled.settings
+    assert s["accel_max_rad_s2"] == pytest.approx(ACCEL_BUDGET) and s["scale"] < 1
+    assert np.all(np.asarray(s["tau_d_Nm"]) <= 0.05 * arm.effort_limit)
