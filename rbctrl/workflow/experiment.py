@@ -65,6 +65,12 @@ class Simulation:
         return self.result.metrics
 
     @property
+    def diverged(self) -> Mapping:
+        """Controller name → :class:`~rbctrl.experiments.claims.Divergence` (when [s] and why)
+        for every controller whose run diverged; those have no metrics or trajectories."""
+        return getattr(self.result, "diverged", {}) or {}
+
+    @property
     def trajectories(self) -> Mapping:
         """Controller name → :class:`~rbctrl.simulation.simulator.SimulationResult` (t [s],
         q [rad], q_ref, e, τ [N·m]); for ``"montecarlo"`` name → q of every plant, shape
@@ -175,7 +181,8 @@ def run_experiment(
     Raises
     ------
     SimulationError
-        Unknown experiment, fewer than two Monte Carlo plants, or a diverging run.
+        Unknown experiment, or fewer than two Monte Carlo plants (a diverging run is
+        recorded in :attr:`Simulation.diverged`, not raised).
     InvalidInputError
         Controllers that are not :class:`Controller` values, share a name, or do not fit
         the robot's joints.

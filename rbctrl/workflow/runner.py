@@ -16,13 +16,14 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.core.io import read_json, write_atomic, write_json
 from rbctrl.errors import DesignFileError, SimulationError
+from rbctrl.experiments.claims import claims
 from rbctrl.experiments.scenarios import (
-    claims,
     run_circle,
     run_disturbance,
     run_monte_carlo,
     run_step,
 )
+from rbctrl.experiments.summary import outcome
 from rbctrl.outputs.animation import ExportInfo, Track, export_animation
 from rbctrl.outputs.plots import (
     plot_circle,
@@ -33,7 +34,17 @@ from rbctrl.outputs.plots import (
 )
 from rbctrl.workflow.design_file import LoadedDesign, load_design
 
-__all__ = ["EXPERIMENTS", "SimulationRun", "results_metrics", "run_animate", "run_simulate"]
+__all__ = [
+    "EXIT_CLAIM_FAILED",
+    "EXPERIMENTS",
+    "SimulationRun",
+    "results_metrics",
+    "run_animate",
+    "run_simulate",
+]
+
+#: Exit status of ``rbctrl simulate`` when it ran but rbctrl's K diverged or failed a claim.
+EXIT_CLAIM_FAILED = 3
 
 EXPERIMENTS = ("step", "circle", "disturbance", "montecarlo")
 #: Controller colours in figures and animations (H∞ solid, baselines as ghosts).
@@ -128,22 +139,51 @@ def run_simulate(
     return SimulationRun(loaded, exps, results)
 
 
+#: Keys of a controller's entry in results.json (None where the run diverged).
+ENTRY_KEYS = (
+    "rms_error",
+    "max_error",
+    "settling_time",
+    "overshoot_percent",
+    "peak_torque",
+    "rms_torque",
+)
+
+
+def _entries(name: str, exp, order) -> dict:
+    """Controller → results.json entry of one experiment, in the order of ``order``;
+    diverged ones have the same keys (None) and ``diverged``, ``time_s``, ``reason``."""
+    d = exp.to_dict()
+    if name == "monte_carlo":
+        body = {
+            c: {**m, "dispersion": m["dispersion_std_max_rad"]} for c, m in d["metrics"].items()
+        }
+    else:
+        body = {c: results_metrics(m, workspace=name == "circle") for c, m in d["metrics"].items()}
+    template = next(iter(body.values()), None)
+    keys = list(template) if template else list(ENTRY_KEYS)
+    body = {c: {**e, "diverged": False} for c, e in body.items()}
+    for c, div in d["diverged"].items():
+        body[c] = {**dict.fromkeys(keys), **div}
+    body = {c: body[c] for c in sorted(body, key=lambda c: order.index(c) if c in order else 1e9)}
+    body["settings"] = d["settings"]
+    return body
+
+
 def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dict:
-    body = {}
-    for name, exp in exps.items():
-        if name == "monte_carlo":
-            body[name] = {
-                ctrl: {**m, "dispersion": m["dispersion_std_max_rad"]}
-                for ctrl, m in exp.to_dict()["metrics"].items()
-            }
-            body[name]["settings"] = exp.to_dict()["settings"]
-        else:
-            d = exp.to_dict()
-            body[name] = {
-                ctrl: results_metrics(m, workspace=name == "circle")
-                for ctrl, m in d["metrics"].items()
-            }
-            body[name]["settings"] = d["settings"]
+    order = list(loaded.gains)
+    body = {name: _entries(name, exp, order) for name, exp in exps.items()}
+    divergences = [
+        {"experiment": name, "controller": c, **div.to_dict()}
+        for name, exp in exps.items()
+        for c, div in exp.diverged.items()
+    ]
+    verdicts = claims(
+        circle=exps.get("circle"),
+        disturbance=exps.get("disturbance"),
+        monte_carlo=exps.get("monte_carlo"),
+        joint_names=list(loaded.robot.joint_names),
+    )
     return {
         "rbctrl_version": __version__,
         "robot": loaded.data["robot"]["name"],
@@ -151,11 +191,9 @@ def _results(loaded: LoadedDesign, exps: dict, *, seed: int, quick: bool) -> dic
         "seed": seed,
         "quick": quick,
         "experiments": body,
-        "claims": claims(
-            circle=exps.get("circle"),
-            disturbance=exps.get("disturbance"),
-            monte_carlo=exps.get("monte_carlo"),
-        ),
+        "claims": verdicts,
+        "divergences": divergences,
+        "outcome": outcome(divergences, verdicts),
     }
 
 
@@ -170,6 +208,8 @@ def _write(out: Path, robot, exps: dict, results: dict) -> None:
         "monte_carlo": [("monte_carlo.png", plot_monte_carlo)],
     }
     for name, exp in exps.items():
+        if not (exp.q if name == "monte_carlo" else exp.runs):
+            continue  # every controller diverged: nothing to draw
         if name == "circle":
             plot_circle(exp, robot, figs / "circle.png")
         for fname, fn in plotters.get(name, []):
@@ -222,7 +262,9 @@ def run_animate(
         tracks, ref, exp = _monte_carlo_tracks(robot, loaded, data, keys), None, "montecarlo"
     else:
         order = [experiment] if experiment else ["circle", "step", "disturbance"]
-        exp = next((e for e in order if f"{e}/hinf/q" in keys), None)
+        present = [c for c in loaded.gains if any(f"{e}/{c}/q" in keys for e in order)]
+        lead = "hinf" if "hinf" in present else next(iter(present), "hinf")
+        exp = next((e for e in order if f"{e}/{lead}/q" in keys), None)
         if exp is None:
             raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
         tracks = [
@@ -238,7 +280,7 @@ def run_animate(
         ]
         ref = None
         if exp == "circle":
-            q_ref = data["circle/hinf/q_ref"]
+            q_ref = data[f"circle/{lead}/q_ref"]
             step = max(1, len(q_ref) // 400)
             ref = np.array([robot.frame_position(q) for q in q_ref[::step]])
     return export_animation(
