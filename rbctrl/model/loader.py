@@ -19,6 +19,7 @@ from rbctrl.errors import ModelError
 from rbctrl.model.chain import reduce_to_chain
 from rbctrl.model.inertials import LinkParameters, link_parameters
 from rbctrl.urdf_safety.checks import validate_urdf
+from rbctrl.urdf_safety.geometry import build_model, build_visual_model
 from rbctrl.urdf_safety.paths import read_untrusted_file
 
 __all__ = ["LoadedUrdf", "load_urdf"]
@@ -71,14 +72,12 @@ def load_urdf(
     raw = read_untrusted_file(path)
     if hashlib.sha256(raw).hexdigest() != report.sha256:
         raise ModelError(f"{path} changed while it was being loaded", value=str(path))
-    full = pin.buildModelFromXML(raw.decode("utf-8"))
+    full = build_model(raw, str(path))
     model, tip_name = reduce_to_chain(full, locked_joints=locked_joints, tip=tip)
     links = link_parameters(model, raw)
 
     def load_visuals(reduced=model, full=full):
-        geom = pin.buildGeomFromUrdf(
-            full, str(path), pin.GeometryType.VISUAL, package_dirs=[str(d) for d in dirs]
-        )
+        geom = build_visual_model(full, raw, report)  # checked bytes, never the paths
         return _reduce_geometry(full, geom, reduced)
 
     return LoadedUrdf(

@@ -45,6 +45,13 @@ import defusedxml
 import defusedxml.ElementTree as DET
 
 from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
+from rbctrl.urdf_safety.lexical import (
+    check_attributes,
+    check_markup,
+    check_top_materials,
+    decode_utf8,
+)
+from rbctrl.urdf_safety.meshes import MAX_MESH_BYTES, MAX_MESH_TOTAL_BYTES, check_mesh
 from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
@@ -108,7 +115,9 @@ def validate_urdf(
     """
     urdf_path = Path(os.path.realpath(os.fspath(path)))
     data = read_untrusted_file(path)
+    check_markup(decode_utf8(data, str(urdf_path)), str(urdf_path))
     root = _parse_xml(data, str(urdf_path))
+    check_attributes(root, str(urdf_path))
     if root.tag != "robot":
         raise UrdfXmlError(f"root element is <{root.tag}>, expected <robot>", element=root.tag)
     robot = _name(root, "robot")
@@ -128,6 +137,7 @@ def validate_urdf(
     root_link = check_tree(link_names, edges)
     joints = tuple(_joint(e, k, p, c) for e, k, (_, p, c) in zip(joint_elems, kinds, edges))
     check_mimics(joints)
+    check_top_materials(root)
     for mat in root.findall("material"):
         _material(mat, "robot")
     urdf_dir = urdf_path.parent
@@ -141,7 +151,8 @@ def validate_urdf(
         dirs = tuple(_package_dir(p) for p in package_dirs)
     links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
     digest = hashlib.sha256(data).hexdigest()
-    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest)
+    meshes = _read_meshes(link_elems, urdf_dir, dirs)
+    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, meshes)
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
@@ -292,3 +303,26 @@ def _package_dir(path: str | os.PathLike[str]) -> Path:
     if not real.is_dir():
         raise UrdfFileError(f"package dir {os.fspath(path)!r} is not a directory", element=path)
     return real
+
+
+def _read_meshes(link_elems: list[ET.Element], urdf_dir: Path, dirs: Sequence[Path]) -> dict:
+    """Each ``<mesh filename>`` → its bytes, read once and checked (:mod:`.meshes`)."""
+    found, total, by_path = {}, 0, {}
+    for filename in dict.fromkeys(m.get("filename") for e in link_elems for m in _mesh_elems(e)):
+        real = resolve_mesh_path(filename, urdf_dir, dirs)
+        if real not in by_path:
+            data = read_untrusted_file(real, MAX_MESH_BYTES, what=f"mesh {filename!r}")
+            total += len(data)
+            if total > MAX_MESH_TOTAL_BYTES:
+                raise UrdfFileError(
+                    f"meshes up to {filename!r} total {total} bytes, over the limit of "
+                    f"{MAX_MESH_TOTAL_BYTES} bytes",
+                    element=filename,
+                    value=total,
+                )
+            roots = [Path(os.path.realpath(urdf_dir))] + [
+                d / real.relative_to(d).parts[0] for d in dirs if d in real.parents
+            ]
+            by_path[real] = check_mesh(real, data, roots)
+        found[filename] = by_path[real]
+    return found

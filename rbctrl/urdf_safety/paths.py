@@ -52,12 +52,17 @@ _PACKAGE = "package://"
 _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
 
 
-def read_untrusted_file(path: str | os.PathLike[str], max_bytes: int = MAX_URDF_BYTES) -> bytes:
+def read_untrusted_file(
+    path: str | os.PathLike[str], max_bytes: int = MAX_URDF_BYTES, what: str = "URDF"
+) -> bytes:
     """Read a regular file of at most ``max_bytes`` [bytes] without ever blocking.
 
     ``os.stat`` + ``stat.S_ISREG`` refuse FIFOs, sockets, devices and directories before the
     file is opened; the open uses ``O_NONBLOCK`` and the type and size are checked again
     on the open descriptor (``fstat``), so a file swapped for a FIFO in between is refused.
+
+    Args:
+        path: the file. max_bytes: size cap [bytes]. what: how errors name the file.
 
     Raises:
         UrdfFileError: missing, not a regular file, unreadable or larger than ``max_bytes``.
@@ -66,17 +71,17 @@ def read_untrusted_file(path: str | os.PathLike[str], max_bytes: int = MAX_URDF_
     try:
         st = os.stat(name)
     except (OSError, ValueError) as exc:
-        raise UrdfFileError(f"URDF {name!r}: cannot stat ({exc})", element=name) from exc
-    _require_regular(name, st.st_mode, "URDF")
-    _require_size(name, st.st_size, max_bytes)
+        raise UrdfFileError(f"{what} {name!r}: cannot stat ({exc})", element=name) from exc
+    _require_regular(name, st.st_mode, what)
+    _require_size(name, st.st_size, max_bytes, what)
     try:
         fd = os.open(name, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except OSError as exc:
-        raise UrdfFileError(f"URDF {name!r}: cannot open ({exc})", element=name) from exc
+        raise UrdfFileError(f"{what} {name!r}: cannot open ({exc})", element=name) from exc
     try:
         st = os.fstat(fd)
-        _require_regular(name, st.st_mode, "URDF")
-        _require_size(name, st.st_size, max_bytes)
+        _require_regular(name, st.st_mode, what)
+        _require_size(name, st.st_size, max_bytes, what)
         chunks, total = [], 0
         while total <= max_bytes:
             chunk = os.read(fd, min(1 << 20, max_bytes + 1 - total))
@@ -85,10 +90,10 @@ def read_untrusted_file(path: str | os.PathLike[str], max_bytes: int = MAX_URDF_
             chunks.append(chunk)
             total += len(chunk)
     except OSError as exc:
-        raise UrdfFileError(f"URDF {name!r}: cannot read ({exc})", element=name) from exc
+        raise UrdfFileError(f"{what} {name!r}: cannot read ({exc})", element=name) from exc
     finally:
         os.close(fd)
-    _require_size(name, total, max_bytes)
+    _require_size(name, total, max_bytes, what)
     return b"".join(chunks)
 
 
@@ -215,10 +220,10 @@ def _require_regular(name: str, mode: int, what: str) -> None:
         raise UrdfFileError(f"{what}: {name!r} is {kind}", element=name)
 
 
-def _require_size(name: str, size: int, max_bytes: int) -> None:
+def _require_size(name: str, size: int, max_bytes: int, what: str = "URDF") -> None:
     if size > max_bytes:
         raise UrdfFileError(
-            f"URDF {name!r}: {size} bytes exceeds the limit of {max_bytes} bytes",
+            f"{what} {name!r}: {size} bytes exceeds the limit of {max_bytes} bytes",
             element=name,
             value=size,
         )

@@ -8,7 +8,8 @@ Units follow the URDF: lengths [m], angles [rad], masses [kg], inertias [kg·m²
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from rbctrl.core.io import to_jsonable
@@ -85,6 +86,9 @@ class UrdfReport:
         joints, links: :class:`JointInfo` and :class:`LinkInfo` records.
         package_dirs: package dirs used to resolve ``package://`` meshes (real paths).
         sha256: hex SHA-256 of the validated bytes, to tie results to this exact file.
+        meshes: ``<mesh filename>`` as written → its checked bytes
+            (:class:`rbctrl.urdf_safety.meshes.CheckedMesh`), read once at validation;
+            what is drawn (not in :meth:`to_dict`).
     """
 
     path: Path
@@ -94,6 +98,7 @@ class UrdfReport:
     links: tuple[LinkInfo, ...]
     package_dirs: tuple[Path, ...]
     sha256: str
+    meshes: Mapping[str, object] = field(default_factory=dict, repr=False, compare=False)
 
     @property
     def movable_joints(self) -> tuple[JointInfo, ...]:
@@ -115,4 +120,4 @@ class UrdfReport:
 
     def to_dict(self) -> dict:
         """JSON-serialisable dict (paths as strings, tuples as lists)."""
-        return to_jsonable(asdict(self))
+        return to_jsonable(asdict(replace(self, meshes={})))

@@ -39,6 +39,7 @@ __all__ = [
     "limit_values",
     "number_attr",
     "parse_number",
+    "require_ascii",
     "require_nonneg",
     "vector_attr",
 ]
@@ -48,13 +49,27 @@ INERTIA_RTOL = 1e-6
 #: Joint axes with a Euclidean norm below this are "zero" [-].
 AXIS_MIN_NORM = 1e-12
 
-_FLOAT = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+#: What urdfdom's ``strToDouble`` and its vector split (on ``" "`` only) read the same way:
+#: printable ASCII; anything else (NBSP, full-width digits, tab, newline) is refused.
+_PRINTABLE_ASCII = re.compile(r"[\x20-\x7e]*")
 _NONFINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
 
 
 def parse_number(text: str, where: str, attr: str) -> float:
-    """Finite float of the decimal literal ``text`` of attribute ``attr`` of ``where``."""
-    s = text.strip()
+    """Finite float of the decimal literal ``text`` of attribute ``attr`` of ``where``.
+
+    Leading ASCII spaces are skipped (as urdfdom's stream read does); a trailing space makes
+    urdfdom drop the element, so it is refused, like every non-ASCII or control character.
+    """
+    require_ascii(text, where, attr)
+    if text != text.rstrip():
+        raise UrdfValueError(
+            f"{where}: {attr}={text!r} ends with a space (urdfdom would not read it)",
+            element=where,
+            value=text,
+        )
+    s = text.lstrip(" ")
     if _NONFINITE.fullmatch(s):
         raise UrdfValueError(f"{where}: {attr}={text!r} is not finite", element=where, value=s)
     if not _FLOAT.fullmatch(s):
@@ -85,12 +100,25 @@ def vector_attr(elem: ET.Element | None, attr: str, where: str, n: int = 3, defa
         if default is None:
             raise UrdfValueError(f"{where}: missing attribute {attr!r}", element=where)
         return tuple(default)
-    parts = text.split()
+    require_ascii(text, where, attr)
+    parts = [p for p in text.split(" ") if p]  # urdfdom splits on " " only
     if len(parts) != n:
         raise UrdfValueError(
             f"{where}: {attr}={text!r} must have {n} numbers", element=where, value=text
         )
     return tuple(parse_number(p, where, attr) for p in parts)
+
+
+def require_ascii(text: str, where: str, attr: str) -> None:
+    """Refuse an attribute value with a character outside printable ASCII (urdfdom's view)."""
+    if not _PRINTABLE_ASCII.fullmatch(text):
+        bad = next(c for c in text if not _PRINTABLE_ASCII.fullmatch(c))
+        raise UrdfValueError(
+            f"{where}: {attr}={text!r} contains the character U+{ord(bad):04X} "
+            f"(only printable ASCII is read the same way by urdfdom)",
+            element=where,
+            value=text,
+        )
 
 
 def require_nonneg(value: float | None, where: str, attr: str) -> None:
@@ -162,6 +190,13 @@ def check_inertia(where: str, mass: float, six: tuple) -> None:
             value=mass,
         )
     ixx, ixy, ixz, iyy, iyz, izz = six
+    if min(ixx, iyy, izz) < 0:  # Pinocchio refuses a negative diagonal at any size
+        raise UrdfValueError(
+            f"{where}: inertia is not positive semi-definite: a diagonal moment is negative (ixx={ixx}, iyy={iyy}, izz={izz}) "
+            f"[kg·m²]",
+            element=where,
+            value=six,
+        )
     J = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
     lam = np.linalg.eigvalsh(J)
     trace = float(lam.sum())

@@ -1,0 +1,225 @@
+"""Mesh files read once, at validation, and kept only in formats that cannot name a file.
+
+A mesh loader (assimp, through coal and Pinocchio) follows references inside a mesh file:
+glTF buffer and image URIs, COLLADA ``<init_from>`` and ``url`` attributes, OBJ ``mtllib``,
+whole scene formats (``.irr``, ``.3ds``, ``.blend``, ``.x`` …) that name other meshes.
+:func:`check_mesh` therefore reads the bytes itself and keeps a :class:`CheckedMesh`:
+
+=========  ===========================================================================
+format     what is kept
+=========  ===========================================================================
+``.stl``   parsed by rbctrl (binary or ASCII) and rewritten as a canonical binary STL
+``.obj``   every line must start with an OBJ geometry keyword; ``mtllib`` / ``usemtl``
+           lines are dropped
+``.dae``   strict XML (no DTD / entities), root ``<COLLADA>``; every ``url`` / ``source``
+           attribute is a ``#fragment`` and every ``<init_from>`` / ``<ref>`` is a
+           ``data:`` URI or a relative name inside the mesh's package
+``.gltf``  JSON whose buffer URIs are ``data:`` URIs and image URIs ``data:`` or relative
+``.glb``   the same, on the JSON chunk of a glTF-2 binary container
+other      refused with :class:`UnsupportedMeshError`
+=========  ===========================================================================
+
+The kept bytes are what is drawn: :mod:`rbctrl.urdf_safety.geometry` hands them to the
+loader from a private temporary folder, so a reference that passed the checks still finds
+nothing to read. Each file is at most :data:`MAX_MESH_BYTES`, all of a robot's meshes
+together at most :data:`MAX_MESH_TOTAL_BYTES` (a 200 MB STL exhausted 4 GB in the demo).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import struct
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import defusedxml
+import defusedxml.ElementTree as DET
+import numpy as np
+
+from rbctrl.errors import UnsafePathError, UrdfFileError
+
+__all__ = [
+    "MAX_MESH_BYTES",
+    "MAX_MESH_TOTAL_BYTES",
+    "MESH_FORMATS",
+    "CheckedMesh",
+    "UnsupportedMeshError",
+    "check_mesh",
+]
+
+#: Largest mesh file [bytes]; example-robot-data's largest arm mesh is a few MB.
+MAX_MESH_BYTES = 32 * 1024 * 1024
+#: Largest total of one robot's mesh files [bytes].
+MAX_MESH_TOTAL_BYTES = 128 * 1024 * 1024
+#: Suffixes rbctrl loads (lower case).
+MESH_FORMATS = (".stl", ".obj", ".dae", ".gltf", ".glb")
+
+_OBJ_KEYS = {"v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s", "#"}
+_OBJ_DROP = {"mtllib", "usemtl"}
+_SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
+_STL_VERTEX = re.compile(rb"vertex\s+(\S+)\s+(\S+)\s+(\S+)")
+
+
+class UnsupportedMeshError(UnsafePathError):
+    """A mesh file in a format rbctrl does not load, or whose content names another file
+    outside the robot's package (``element``: the file, ``value``: the reason)."""
+
+
+@dataclass(frozen=True, repr=False)
+class CheckedMesh:
+    """A mesh's checked bytes: ``path`` (real path it was read from), ``suffix`` (format
+    the bytes are in, lower case) and ``data`` (what the loader is given)."""
+
+    path: Path
+    suffix: str
+    data: bytes
+
+    def __repr__(self) -> str:
+        return f"CheckedMesh({str(self.path)!r}, {self.suffix!r}, {len(self.data)} bytes)"
+
+
+def check_mesh(path: Path, data: bytes, roots: Sequence[Path]) -> CheckedMesh:
+    """The :class:`CheckedMesh` of ``data`` read from ``path`` (rules in the module doc).
+
+    Args:
+        path: real path of the mesh file (its suffix selects the format).
+        data: its bytes, as read once by the caller.
+        roots: folders references inside the mesh may point into (its package).
+
+    Raises:
+        UnsupportedMeshError: unsupported format, or a reference that could leave ``roots``.
+        UrdfFileError: the bytes are not a valid file of their format.
+    """
+    suffix = path.suffix.lower()
+    if suffix == ".stl":
+        return CheckedMesh(path, suffix, _canonical_stl(path, data))
+    if suffix == ".obj":
+        return CheckedMesh(path, suffix, _checked_obj(path, data))
+    if suffix == ".dae":
+        _check_dae(path, data, roots)
+    elif suffix in (".gltf", ".glb"):
+        _check_gltf(path, _gltf_json(path, data), roots)
+    else:
+        raise UnsupportedMeshError(
+            f"mesh {str(path)!r}: format {suffix or '(none)'!r} is not loaded (it may name "
+            f"other files); use one of {list(MESH_FORMATS)}",
+            element=str(path),
+            value=suffix,
+        )
+    return CheckedMesh(path, suffix, data)
+
+
+def _bad(path: Path, why: str) -> UrdfFileError:
+    return UrdfFileError(f"mesh {str(path)!r}: {why}", element=str(path), value=why)
+
+
+def _refuse(path: Path, why: str) -> UnsupportedMeshError:
+    return UnsupportedMeshError(f"mesh {str(path)!r}: {why}", element=str(path), value=why)
+
+
+def _canonical_stl(path: Path, data: bytes) -> bytes:
+    """Binary STL (80-byte header, count, 50 bytes per facet) of the triangles of ``data``."""
+    n = struct.unpack_from("<I", data, 80)[0] if len(data) >= 84 else -1
+    if n >= 0 and len(data) == 84 + 50 * n:
+        rec = np.frombuffer(data, dtype=np.uint8, offset=84).reshape(n, 50)
+        tri = rec[:, 12:48].copy().view("<f4").reshape(n, 9)
+    elif data.lstrip()[:5].lower() == b"solid":
+        try:
+            xyz = np.array(_STL_VERTEX.findall(data), dtype=np.float64).reshape(-1, 3)
+        except ValueError as exc:
+            raise _bad(path, "ASCII STL holds a vertex that is not a number") from exc
+        if len(xyz) % 3:
+            raise _bad(path, f"ASCII STL holds {len(xyz)} vertices, not a multiple of 3")
+        tri = xyz.reshape(-1, 9).astype("<f4")
+    else:
+        raise _bad(path, "neither a binary STL (size 84 + 50·n) nor an ASCII STL ('solid')")
+    if not np.isfinite(tri).all():
+        raise _bad(path, "STL holds a non-finite coordinate")
+    out = np.zeros((len(tri), 50), dtype=np.uint8)
+    out[:, 12:48] = tri.astype("<f4").view(np.uint8).reshape(len(tri), 36)
+    header = b"rbctrl checked binary STL".ljust(80, b" ")
+    return header + struct.pack("<I", len(tri)) + out.tobytes()
+
+
+def _checked_obj(path: Path, data: bytes) -> bytes:
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise _bad(path, "OBJ is not UTF-8 text") from exc
+    kept = []
+    for number, line in enumerate(text.splitlines(), 1):
+        words = line.split(None, 1)
+        key = words[0] if words else ""
+        if key in _OBJ_DROP:
+            continue
+        if key and not key.startswith("#") and key not in _OBJ_KEYS:
+            raise _refuse(path, f"OBJ line {number} starts with {key!r}, not a geometry keyword")
+        kept.append(line)
+    return ("\n".join(kept) + "\n").encode("utf-8")
+
+
+def _check_reference(path: Path, ref: str, roots: Sequence[Path], what: str) -> None:
+    ref = ref.strip()
+    if ref.startswith("data:"):
+        return
+    if not ref or _SCHEME.match(ref) or os.path.isabs(ref) or ref.startswith(("\\", "~", "//")):
+        raise _refuse(path, f"{what} {ref[:80]!r} is not a data: URI or a relative name")
+    real = Path(os.path.realpath(path.parent / ref))
+    if not any(real == r or r in real.parents for r in roots):
+        raise _refuse(path, f"{what} {ref[:80]!r} resolves outside the robot's package")
+
+
+def _check_dae(path: Path, data: bytes, roots: Sequence[Path]) -> None:
+    try:
+        root = DET.fromstring(data, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+    except (defusedxml.DefusedXmlException, SyntaxError, ValueError) as exc:
+        raise _bad(path, f"not strict COLLADA XML ({type(exc).__name__}: {exc})") from exc
+    if not str(root.tag).endswith("COLLADA"):
+        raise _bad(path, f"root element is <{root.tag}>, expected <COLLADA>")
+    for elem in root.iter():
+        tag = str(elem.tag).rsplit("}", 1)[-1]
+        for attr in ("url", "source"):
+            value = elem.get(attr)
+            if value is not None and not value.startswith("#"):
+                raise _refuse(path, f"<{tag} {attr}={value[:80]!r}> names another file")
+        if tag in ("init_from", "ref") and elem.text and elem.text.strip():
+            _check_reference(path, elem.text, roots, f"<{tag}>")
+
+
+def _gltf_json(path: Path, data: bytes) -> dict:
+    if path.suffix.lower() == ".glb":
+        if len(data) < 20 or data[:4] != b"glTF" or struct.unpack_from("<I", data, 4)[0] != 2:
+            raise _bad(path, "not a glTF-2 binary container")
+        length, kind = struct.unpack_from("<II", data, 12)
+        if kind != 0x4E4F534A or 20 + length > len(data):
+            raise _bad(path, "first chunk of the glTF binary is not JSON")
+        data = data[20 : 20 + length]
+    try:
+        doc = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
+        raise _bad(path, f"glTF JSON does not parse ({type(exc).__name__})") from exc
+    if not isinstance(doc, dict):
+        raise _bad(path, "glTF JSON is not an object")
+    return doc
+
+
+def _check_gltf(path: Path, doc: dict, roots: Sequence[Path]) -> None:
+    for key in ("buffers", "images"):
+        items = doc.get(key, [])
+        if not isinstance(items, list) or not all(isinstance(i, dict) for i in items):
+            raise _bad(path, f"glTF {key!r} is not a list of objects")
+        for i, item in enumerate(items):
+            uri = item.get("uri")
+            if uri is None:
+                continue
+            if not isinstance(uri, str):
+                raise _bad(path, f"glTF {key}[{i}].uri is not a string")
+            if key == "buffers" and not uri.startswith("data:"):
+                raise _refuse(path, f"glTF buffer URI {uri[:80]!r} is not an embedded data: URI")
+            _check_reference(path, uri, roots, f"glTF {key}[{i}].uri")
+    for key in ("extensionsUsed", "extensionsRequired"):
+        if doc.get(key):
+            raise _refuse(path, f"glTF {key} {doc[key]!r} refused (extensions may name files)")
