@@ -81,6 +81,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--quick", action="store_true", help="short horizons (tests)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
+    p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
 
     p = add("animate", "Replay simulation results as one offline HTML animation.")
     p.add_argument("results", type=Path, help="folder written by 'rbctrl simulate'")
@@ -95,6 +96,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", default="rr_planar", help="URDF path or robot name")
     p.add_argument("--quick", action="store_true", help="fewer samples, shorter runs")
     p.add_argument("--out", type=Path, default=Path("rbctrl-out"), metavar="DIR")
+    p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
     p.add_argument("--seed", type=int, default=0)
     return parser
 
@@ -120,8 +122,11 @@ def _info(args) -> int:
 
 
 def _uncertainty(args) -> int:
-    from rbctrl.core.io import write_json
+    from rbctrl.core.io import check_output_path, write_json
     from rbctrl.workflow.pipeline import run_uncertainty
+
+    if args.json:
+        check_output_path(args.json, folder=False)
 
     result = run_uncertainty(
         args.robot,
@@ -139,8 +144,10 @@ def _uncertainty(args) -> int:
 
 
 def _design(args) -> int:
+    from rbctrl.core.io import check_output_path
     from rbctrl.workflow.design import run_design
 
+    check_output_path(args.out, folder=False)  # before any work
     design = run_design(
         args.robot,
         uncertainty=args.uncertainty,
@@ -163,35 +170,41 @@ def _design(args) -> int:
 
 
 def _simulate(args) -> int:
+    from rbctrl.core.io import output_folder
     from rbctrl.workflow.runner import run_simulate
 
-    run_simulate(
-        args.design,
-        experiment=args.experiment,
-        plants=args.plants,
-        noise=args.noise,
-        seed=args.seed,
-        quick=args.quick,
-        out=args.out,
-        verbose=True,
-    )
+    with output_folder(args.out, force=args.force) as work:  # renamed into place at the end
+        run_simulate(
+            args.design,
+            experiment=args.experiment,
+            plants=args.plants,
+            noise=args.noise,
+            seed=args.seed,
+            quick=args.quick,
+            out=work,
+            verbose=True,
+        )
     print(f"wrote {args.out / 'results.json'} and {args.out / 'figures'}")
     return 0
 
 
 def _animate(args) -> int:
+    from rbctrl.core.io import check_output_path
     from rbctrl.workflow.runner import run_animate
 
+    check_output_path(args.out, folder=False)  # before any work
     info = run_animate(args.results, args.out, experiment=args.experiment)
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
     return 0
 
 
 def _demo(args) -> int:
+    from rbctrl.core.io import output_folder
     from rbctrl.workflow.demo import run_demo
 
-    out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
-    print(f"report: {out / 'report.html'}")
+    with output_folder(args.out, force=args.force) as work:  # renamed into place at the end
+        run_demo(robot=args.robot, quick=args.quick, out=work, seed=args.seed)
+    print(f"report: {args.out / 'report.html'}")
     return 0
 
 

@@ -36,7 +36,7 @@ from meshcat.animation import Animation
 
 from rbctrl.core.io import write_atomic
 from rbctrl.errors import ExportError, InvalidInputError
-from rbctrl.outputs.recorder import RecorderWindow
+from rbctrl.outputs.recorder import RecorderWindow, host_free_ids
 from rbctrl.outputs.visuals import Shape, robot_shapes, shape_material
 
 __all__ = ["ExportInfo", "Track", "export_animation", "render_html"]
@@ -153,6 +153,7 @@ def _camera(vis, points: np.ndarray) -> None:
     vis["/Cameras/default/rotated/<object>"].set_property("position", list(distance * direction))
 
 
+@host_free_ids()  # no MAC-derived (version-1) ids, no uuidd or socket lookup
 def _page(
     model, visual_model, tracks, *, fps, reference_path, title, allowed_roots, max_frames
 ) -> tuple[str, int, int, float]:

@@ -17,24 +17,37 @@ Two size savings over meshcat's own static export:
 * floats are packed in single precision, and animation key-frames are packed as flat
   ``Float32Array`` ``times``/``values`` arrays (three.js ``KeyframeTrack.parse`` accepts
   both forms) instead of one ``{time, value}`` map per key.
+
+No host identity: meshcat names every object with :func:`uuid.uuid1` (the host's MAC
+address and a timestamp; computing it asks ``uuidd`` or opens a socket). Inside
+:func:`host_free_ids` meshcat's ``uuid1`` is a random :func:`uuid.uuid4`, and
+:meth:`RecorderWindow.send` replaces every id it records by a content-free one derived
+from the order of first appearance (version-4 layout), so exports carry no host identity
+and the same scene gives the same page.
 """
 
 from __future__ import annotations
 
 import base64
+import contextlib
 import hashlib
 import json
+import re
+import types
+import uuid
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
 import meshcat
+import meshcat.geometry
 import numpy as np
 import umsgpack
 
 from rbctrl.errors import ExportError
 from rbctrl.outputs.page import replay_page
 
-__all__ = ["RecorderWindow"]
+__all__ = ["RecorderWindow", "host_free_ids"]
 
 _BLOB_MIN_LEN = 1024
 _BLOB_MARK = "rbctrl-blob:"
@@ -45,6 +58,20 @@ _EXT_TYPES = {
     0x16: "Uint32Array",
     0x17: "Float32Array",
 }
+
+
+_UUID = re.compile(r"[0-9a-fA-F]{8}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-[0-9a-fA-F]{12}")
+
+
+@contextlib.contextmanager
+def host_free_ids() -> Iterator[None]:
+    """Within the block, meshcat geometry ids are :func:`uuid.uuid4` (no MAC lookup)."""
+    saved = meshcat.geometry.uuid
+    meshcat.geometry.uuid = types.SimpleNamespace(uuid1=uuid.uuid4, uuid4=uuid.uuid4)
+    try:
+        yield
+    finally:
+        meshcat.geometry.uuid = saved
 
 
 @dataclass
@@ -73,6 +100,7 @@ class RecorderWindow:
         self._root = _Node()
         self._animation: bytes | None = None
         self._blobs: dict[str, tuple[str, bytes]] = {}
+        self._ids: dict[str, str] = {}
 
     def visualizer(self) -> meshcat.Visualizer:
         """Return a :class:`meshcat.Visualizer` that draws into this window."""
@@ -88,6 +116,19 @@ class RecorderWindow:
         for name in path:
             node = node.children.setdefault(name, _Node())
         return node
+
+    def _renamed(self, value: Any) -> Any:
+        """``value`` with every UUID string replaced by its order-derived id (module doc)."""
+        if isinstance(value, dict):
+            return {k: self._renamed(v) for k, v in value.items()}
+        if isinstance(value, list):
+            return [self._renamed(v) for v in value]
+        if isinstance(value, str) and _UUID.fullmatch(value):
+            if value not in self._ids:
+                seed = hashlib.sha256(f"rbctrl-object-{len(self._ids)}".encode()).digest()
+                self._ids[value] = str(uuid.UUID(bytes=seed[:16], version=4))
+            return self._ids[value]
+        return value
 
     def _share(self, value: Any) -> Any:
         """Replace large arrays and strings by references to a content-addressed blob."""
@@ -123,7 +164,7 @@ class RecorderWindow:
         kind = data["type"]
         path = [p for p in str(data.get("path", "")).split("/") if p]
         if kind == "set_object":
-            data["object"] = self._share(data["object"])
+            data["object"] = self._share(self._renamed(data["object"]))
             node = self._find(path)
             node.object = _pack(data)
             if "<object>" in node.children:

@@ -192,8 +192,8 @@ def check_inertia(where: str, mass: float, six: tuple) -> None:
     ixx, ixy, ixz, iyy, iyz, izz = six
     if min(ixx, iyy, izz) < 0:  # Pinocchio refuses a negative diagonal at any size
         raise UrdfValueError(
-            f"{where}: inertia is not positive semi-definite: a diagonal moment is negative (ixx={ixx}, iyy={iyy}, izz={izz}) "
-            f"[kg·m²]",
+            f"{where}: inertia is not positive semi-definite: a diagonal moment is negative "
+            f"(ixx={ixx}, iyy={iyy}, izz={izz}) [kg·m²]",
             element=where,
             value=six,
         )

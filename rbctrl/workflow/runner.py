@@ -124,7 +124,7 @@ def run_simulate(
         )
     results = _results(loaded, exps, seed=seed, quick=quick)
     if out is not None:
-        _write(Path(out), robot, exps, {**results, "design": str(loaded.path)})
+        _write(Path(out), robot, exps, {**results, "design": os.path.relpath(loaded.path, out)})
     return SimulationRun(loaded, exps, results)
 
 
@@ -206,7 +206,7 @@ def run_animate(
     """
     folder = Path(results_dir)
     results = read_json(folder / "results.json", what="results file")
-    design_path = Path(design) if design else Path(results.get("design", folder / "design.json"))
+    design_path = Path(design) if design else folder / results.get("design", "design.json")
     if not design_path.is_file():
         raise DesignFileError(
             f"no design.json beside {folder} (pass design=...)", value=str(design_path)
