@@ -31,7 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
-from rbctrl.errors import UncertaintyError
+from rbctrl.errors import UncertaintyError, UrdfFileError
+from rbctrl.urdf_safety.paths import read_untrusted_file
 
 try:  # Python ≥ 3.11
     import tomllib
@@ -46,6 +47,8 @@ __all__ = [
     "load_spec",
 ]
 
+#: Largest uncertainty TOML [bytes] (the bundled one is about 1 kB).
+MAX_SPEC_BYTES = 1024 * 1024
 #: σ [%] given to every link mass and joint friction when no file is passed.
 DEFAULT_SIGMA_PERCENT = 1.0
 _KINDS = ("mass", "damping", "friction")
@@ -118,6 +121,9 @@ def valid_parameter_names(robot) -> dict[str, float]:
 
 
 def _check_sigma(name: str, sigma) -> float:
+    if isinstance(sigma, bool) or not isinstance(sigma, (int, float)):  # not "1" or true
+        raise UncertaintyError(f"{name}: sigma_percent must be a number, got {sigma!r}",
+                               element=name, value=sigma)  # fmt: skip
     try:
         s = float(sigma)
     except (TypeError, ValueError) as exc:
@@ -142,11 +148,11 @@ def _check_range(key: str, value, nv: int) -> np.ndarray:
         )
     if not np.all(np.isfinite(arr)):
         raise UncertaintyError(f"states.{key} has non-finite bounds", value=arr.tolist())
-    bad = np.nonzero(arr[:, 0] > arr[:, 1])[0]
+    bad = np.nonzero(arr[:, 0] >= arr[:, 1])[0]  # a zero-width box samples nothing
     if bad.size:
         i = int(bad[0])
         raise UncertaintyError(
-            f"states.{key}[{i}]: lo > hi ({arr[i, 0]} > {arr[i, 1]})", value=arr[i].tolist()
+            f"states.{key}[{i}]: lo >= hi ({arr[i, 0]} >= {arr[i, 1]})", value=arr[i].tolist()
         )
     return arr
 
@@ -184,7 +190,12 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
         return default_spec(robot)
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        raw = read_untrusted_file(path, MAX_SPEC_BYTES, what="uncertainty file")
+        data = tomllib.loads(raw.decode("utf-8"))
+        _check_tables(data, path)
+    except (UrdfFileError, RecursionError) as exc:  # FIFO, device, too large, too deep
+        raise UncertaintyError(f"cannot read uncertainty file {path}: {exc}",
+                               value=str(path)) from exc  # fmt: skip
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
         raise UncertaintyError(
             f"cannot read uncertainty file {path}: {exc}", value=str(path)
@@ -217,4 +228,20 @@ def load_spec(robot, path: str | os.PathLike[str] | None = None) -> UncertaintyS
     return UncertaintySpec(parameters=tuple(params), q_range=q, v_range=v)
 
 
-__all__ += ["default_state_box", "valid_parameter_names"]
+def _check_tables(data: dict, path: Path) -> None:
+    """``parameters`` and ``states`` are tables; each parameter is a table or a number."""
+    for key in ("parameters", "states"):
+        if not isinstance(data.get(key, {}), dict):
+            raise UncertaintyError(f"{path.name}: [{key}] must be a table, got "
+                                   f"{type(data[key]).__name__}", value=key)  # fmt: skip
+    for name, entry in data.get("parameters", {}).items():
+        if not isinstance(entry, (dict, int, float)) or isinstance(entry, bool):
+            raise UncertaintyError(f"{path.name}: parameters.{name} must be a table or a "
+                                   f"number", element=name, value=entry)  # fmt: skip
+        mean = entry.get("mean", 0.0) if isinstance(entry, dict) else 0.0
+        if isinstance(mean, bool) or not isinstance(mean, (int, float)):
+            raise UncertaintyError(f"{path.name}: parameters.{name}.mean must be a number",
+                                   element=name, value=mean)  # fmt: skip
+
+
+__all__ += ["MAX_SPEC_BYTES", "default_state_box", "valid_parameter_names"]
