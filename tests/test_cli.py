@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -70,3 +71,38 @@ def test_hostile_urdf_from_the_shell(tmp_path):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and proc.stderr.count("\n") == 1
     assert "mass" in proc.stderr
+
+
+@pytest.mark.parametrize("case", ["nonempty_out", "fifo_out", "symlink_out", "fifo_toml",
+                                  "dev_zero_toml", "string_parameters", "bool_sigma"])  # fmt: skip
+def test_hostile_paths_and_specs_are_one_line(tmp_path, capsys, case):
+    """Unusable --out paths and hostile uncertainty files exit 2 with one line, before work."""
+    out, toml = tmp_path / "out", tmp_path / "u.toml"
+    argv = ["uncertainty", "rr_planar", "--samples", "20", "--states", "5", "--uncertainty",
+            str(toml)]  # fmt: skip
+    if case == "nonempty_out":
+        out.mkdir()
+        (out / "old.json").write_text("{}")
+        argv = ["simulate", str(tmp_path / "design.json"), "--out", str(out)]
+    elif case == "fifo_out":
+        os.mkfifo(out)
+        argv = ["animate", str(tmp_path), "--out", str(out)]
+    elif case == "symlink_out":
+        out.symlink_to(tmp_path)
+        argv = ["demo", "--quick", "--out", str(out)]
+    elif case == "fifo_toml":
+        os.mkfifo(toml)
+    elif case == "dev_zero_toml":
+        argv[-1] = "/dev/zero"
+    else:
+        body = 'parameters = "m"' if case == "string_parameters" else (
+            '[parameters]\n"link1.mass" = { sigma_percent = true }')  # fmt: skip
+        toml.write_text(body + "\n")
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("rbctrl: error:"), err
+    assert "internal error" not in err
+    words = {"nonempty_out": "--force", "fifo_out": "not a regular file", "symlink_out":
+             "symlink", "fifo_toml": "FIFO", "dev_zero_toml": "FIFO", "string_parameters":
+             "must be a table", "bool_sigma": "sigma_percent must be a number"}  # fmt: skip
+    assert words[case] in err, err
