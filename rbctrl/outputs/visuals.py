@@ -9,9 +9,11 @@ Without a visual model a sphere of :data:`JOINT_SPHERE_RADIUS` marks each joint 
 
 Meshes and the no-leak rule: mesh vertices and faces are taken from the geometry Pinocchio
 already loaded (coal ``BVHModel`` / ``Convex``), never from a file read by this module,
-so textures and DAE ``<init_from>`` images are dropped (colours kept). Before a mesh is
-used, :func:`check_mesh_file` requires the real path of its source file to lie in the
-allowed roots (folders, or exact files such as
+so textures and DAE ``<init_from>`` images are dropped (colours kept). For robots loaded
+through :mod:`rbctrl.model`, that geometry was built from the mesh bytes checked at
+validation (:mod:`rbctrl.urdf_safety.meshes`), in formats that cannot name another file.
+Before a mesh is used, :func:`check_mesh_file` requires the real path of its source file to
+lie in the allowed roots (folders, or exact files such as
 ``rbctrl.urdf_safety.checks.validate_urdf(...).mesh_files``); otherwise
 :class:`~rbctrl.errors.UnsafePathError` is raised.
 """

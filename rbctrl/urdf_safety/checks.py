@@ -17,6 +17,8 @@ finite numbers, mass, inertia, axis, limits, dynamics        :class:`UrdfValueEr
 joint type in revolute / prismatic / continuous / fixed      :class:`UrdfJointTypeError`
 mesh files confined to the robot's package                   :class:`UnsafePathError`
 (missing mesh file: :class:`UrdfFileError`)
+mesh formats that cannot name another file (:mod:`.meshes`)  ``UnsupportedMeshError``
+what urdfdom reads the same way (:mod:`.lexical`)            :class:`UrdfXmlError`
 =========================================================  ================================
 
 This module reads the file and its meshes through :mod:`rbctrl.urdf_safety.paths`, parses the
@@ -51,7 +53,7 @@ from rbctrl.urdf_safety.lexical import (
     check_top_materials,
     decode_utf8,
 )
-from rbctrl.urdf_safety.meshes import MAX_MESH_BYTES, MAX_MESH_TOTAL_BYTES, check_mesh
+from rbctrl.urdf_safety.meshes import read_meshes
 from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
@@ -151,7 +153,8 @@ def validate_urdf(
         dirs = tuple(_package_dir(p) for p in package_dirs)
     links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
     digest = hashlib.sha256(data).hexdigest()
-    meshes = _read_meshes(link_elems, urdf_dir, dirs)
+    meshes = read_meshes([m.get("filename") for e in link_elems for m in _mesh_elems(e)],
+                         urdf_dir, dirs)  # fmt: skip
     return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, meshes)
 
 
@@ -303,26 +306,3 @@ def _package_dir(path: str | os.PathLike[str]) -> Path:
     if not real.is_dir():
         raise UrdfFileError(f"package dir {os.fspath(path)!r} is not a directory", element=path)
     return real
-
-
-def _read_meshes(link_elems: list[ET.Element], urdf_dir: Path, dirs: Sequence[Path]) -> dict:
-    """Each ``<mesh filename>`` → its bytes, read once and checked (:mod:`.meshes`)."""
-    found, total, by_path = {}, 0, {}
-    for filename in dict.fromkeys(m.get("filename") for e in link_elems for m in _mesh_elems(e)):
-        real = resolve_mesh_path(filename, urdf_dir, dirs)
-        if real not in by_path:
-            data = read_untrusted_file(real, MAX_MESH_BYTES, what=f"mesh {filename!r}")
-            total += len(data)
-            if total > MAX_MESH_TOTAL_BYTES:
-                raise UrdfFileError(
-                    f"meshes up to {filename!r} total {total} bytes, over the limit of "
-                    f"{MAX_MESH_TOTAL_BYTES} bytes",
-                    element=filename,
-                    value=total,
-                )
-            roots = [Path(os.path.realpath(urdf_dir))] + [
-                d / real.relative_to(d).parts[0] for d in dirs if d in real.parents
-            ]
-            by_path[real] = check_mesh(real, data, roots)
-        found[filename] = by_path[real]
-    return found

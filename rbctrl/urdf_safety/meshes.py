@@ -40,6 +40,7 @@ import defusedxml.ElementTree as DET
 import numpy as np
 
 from rbctrl.errors import UnsafePathError, UrdfFileError
+from rbctrl.urdf_safety.paths import read_untrusted_file, resolve_mesh_path
 
 __all__ = [
     "MAX_MESH_BYTES",
@@ -48,6 +49,7 @@ __all__ = [
     "CheckedMesh",
     "UnsupportedMeshError",
     "check_mesh",
+    "read_meshes",
 ]
 
 #: Largest mesh file [bytes]; example-robot-data's largest arm mesh is a few MB.
@@ -110,6 +112,39 @@ def check_mesh(path: Path, data: bytes, roots: Sequence[Path]) -> CheckedMesh:
             value=suffix,
         )
     return CheckedMesh(path, suffix, data)
+
+
+def read_meshes(
+    filenames: Sequence[str], urdf_dir: Path, dirs: Sequence[Path]
+) -> dict[str, CheckedMesh]:
+    """Each ``<mesh filename>`` → its :class:`CheckedMesh`, every file read once.
+
+    Args:
+        filenames: the ``filename`` attributes, as written. urdf_dir: the URDF's folder.
+        dirs: package dirs (as for :func:`rbctrl.urdf_safety.paths.resolve_mesh_path`).
+
+    Raises:
+        UrdfFileError: a file or the total over the size caps; see also :func:`check_mesh`.
+    """
+    found, total, by_path = {}, 0, {}
+    for filename in dict.fromkeys(filenames):
+        real = resolve_mesh_path(filename, urdf_dir, dirs)
+        if real not in by_path:
+            data = read_untrusted_file(real, MAX_MESH_BYTES, what=f"mesh {filename!r}")
+            total += len(data)
+            if total > MAX_MESH_TOTAL_BYTES:
+                raise UrdfFileError(
+                    f"meshes up to {filename!r} total {total} bytes, over the limit of "
+                    f"{MAX_MESH_TOTAL_BYTES} bytes",
+                    element=filename,
+                    value=total,
+                )
+            roots = [Path(os.path.realpath(urdf_dir))] + [
+                d / real.relative_to(d).parts[0] for d in dirs if d in real.parents
+            ]
+            by_path[real] = check_mesh(real, data, roots)
+        found[filename] = by_path[real]
+    return found
 
 
 def _bad(path: Path, why: str) -> UrdfFileError:

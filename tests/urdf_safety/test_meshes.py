@@ -19,7 +19,7 @@ from rbctrl.errors import UnsafePathError, UrdfFileError
 from rbctrl.model.catalogue import example_robot_data_share
 from rbctrl.model.robot import Robot
 from rbctrl.outputs.animation import Track, render_html
-from rbctrl.urdf_safety import checks
+from rbctrl.urdf_safety import meshes
 from rbctrl.urdf_safety.checks import validate_urdf
 from rbctrl.urdf_safety.geometry import build_model, build_visual_model
 from rbctrl.urdf_safety.meshes import UnsupportedMeshError, check_mesh
@@ -198,7 +198,7 @@ def test_mesh_swapped_after_validation_is_not_drawn(tmp_path):
 def test_mesh_size_cap_is_one_line(tmp_path, monkeypatch):
     """A mesh over the size cap is refused naming the file, before any loader reads it."""
     pkg, _ = _package(tmp_path, "x")
-    monkeypatch.setattr(checks, "MAX_MESH_BYTES", 100)
+    monkeypatch.setattr(meshes, "MAX_MESH_BYTES", 100)
     with pytest.raises(UrdfFileError, match=r"mesh 'package://robo/meshes/big.stl'.*exceeds"):
         _export(pkg, "big.stl", b"\0" * 80 + struct.pack("<I", 2) + b"\0" * 100)
 
