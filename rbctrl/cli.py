@@ -173,7 +173,7 @@ def _simulate(args) -> int:
     from rbctrl.core.io import output_folder
     from rbctrl.workflow.runner import run_simulate
 
-    with output_folder(args.out, force=args.force) as work:  # renamed into place at the end
+    with output_folder(args.out, force=args.force, inputs=[args.design]) as work:
         run_simulate(
             args.design,
             experiment=args.experiment,

@@ -21,7 +21,7 @@ import os
 import shutil
 import stat
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -168,13 +168,28 @@ def check_output_path(path: str | os.PathLike[str], *, folder: bool, force: bool
 
 
 @contextlib.contextmanager
-def output_folder(path: str | os.PathLike[str], *, force: bool = False) -> Iterator[Path]:
+def output_folder(
+    path: str | os.PathLike[str], *, force: bool = False, inputs: Sequence[os.PathLike] = ()
+) -> Iterator[Path]:
     """Yield a temporary sibling folder; on success it replaces ``path`` (module doc).
 
+    Args:
+        path: the run's folder. force: replace a non-empty folder.
+        inputs: files the run reads; none may lie inside ``path`` (it would be replaced).
+
     Raises:
-        ExportError: :func:`check_output_path` refuses ``path``, or another run holds it.
+        ExportError: :func:`check_output_path` refuses ``path``, an input lies inside it,
+            or another run holds it.
     """
     out = check_output_path(path, folder=True, force=force)
+    for item in inputs:
+        real, root = Path(os.path.realpath(item)), Path(os.path.realpath(out))
+        if root in real.parents:
+            raise ExportError(
+                f"input {str(item)!r} lies inside the output folder {str(out)!r}, which the "
+                f"run replaces; choose another --out",
+                value=str(item),
+            )
     lock_path = out.parent / f".{out.name}.lock"
     try:
         out.parent.mkdir(parents=True, exist_ok=True)

@@ -136,3 +136,14 @@ def test_files_get_the_umask_mode(tmp_path):
         os.umask(old)
     for name in ("raw.png", "a.json"):
         assert (tmp_path / "run" / name).stat().st_mode & 0o777 == 0o644
+
+
+def test_an_input_inside_the_folder_is_refused(tmp_path):
+    """A run may not replace the folder holding one of its inputs (the design would vanish)."""
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "design.json").write_text("{}")
+    with pytest.raises(ExportError, match="lies inside the output folder"):
+        with output_folder(out, force=True, inputs=[out / "design.json"]):
+            pass
+    assert (out / "design.json").read_text() == "{}"
