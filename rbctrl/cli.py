@@ -91,6 +91,7 @@ def _parser() -> argparse.ArgumentParser:
         help="run the Monte Carlo campaign on the Dask scheduler at ADDRESS (tcp://host:8786)",
     )
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
+    p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
 
     p = add("plants", "Write Monte Carlo plants of a design as URDF files, with a manifest.")
     p.add_argument("design", type=Path, help="design.json written by 'rbctrl design'")
@@ -111,6 +112,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", default="rr_planar", help="URDF path or robot name")
     p.add_argument("--quick", action="store_true", help="fewer samples, shorter runs")
     p.add_argument("--out", type=Path, default=Path("rbctrl-out"), metavar="DIR")
+    p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
     p.add_argument("--seed", type=int, default=0)
     return parser
 
@@ -136,8 +138,11 @@ def _info(args) -> int:
 
 
 def _uncertainty(args) -> int:
-    from rbctrl.core.io import write_json
+    from rbctrl.core.io import check_output_path, write_json
     from rbctrl.workflow.pipeline import run_uncertainty
+
+    if args.json:
+        check_output_path(args.json, folder=False)
 
     result = run_uncertainty(
         args.robot,
@@ -155,8 +160,10 @@ def _uncertainty(args) -> int:
 
 
 def _design(args) -> int:
+    from rbctrl.core.io import check_output_path
     from rbctrl.workflow.design import run_design
 
+    check_output_path(args.out, folder=False)  # before any work
     design = run_design(
         args.robot,
         uncertainty=args.uncertainty,
@@ -181,6 +188,7 @@ def _design(args) -> int:
 def _simulate(args) -> int:
     import contextlib
 
+    from rbctrl.core.io import output_folder
     from rbctrl.experiments.summary import summary_table
     from rbctrl.workflow.runner import EXIT_CLAIM_FAILED, run_simulate
 
@@ -190,17 +198,18 @@ def _simulate(args) -> int:
             from rbctrl.experiments.dask_cluster import dask_executor
 
             executor = stack.enter_context(dask_executor(args.scheduler))
-        sim = run_simulate(
-            args.design,
-            experiment=args.experiment,
-            plants=args.plants,
-            noise=args.noise,
-            seed=args.seed,
-            quick=args.quick,
-            out=args.out,
-            verbose=True,
-            executor=executor,
-        )
+        with output_folder(args.out, force=args.force, inputs=[args.design]) as work:
+            sim = run_simulate(
+                args.design,
+                experiment=args.experiment,
+                plants=args.plants,
+                noise=args.noise,
+                seed=args.seed,
+                quick=args.quick,
+                out=work,
+                verbose=True,
+                executor=executor,
+            )
     print(summary_table(sim.results))
     print(f"wrote {args.out / 'results.json'} and {args.out / 'figures'}")
     return 0 if sim.results["outcome"]["ok"] else EXIT_CLAIM_FAILED
@@ -215,18 +224,22 @@ def _plants(args) -> int:
 
 
 def _animate(args) -> int:
+    from rbctrl.core.io import check_output_path
     from rbctrl.workflow.runner import run_animate
 
+    check_output_path(args.out, folder=False)  # before any work
     info = run_animate(args.results, args.out, experiment=args.experiment)
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
     return 0
 
 
 def _demo(args) -> int:
+    from rbctrl.core.io import output_folder
     from rbctrl.workflow.demo import run_demo
 
-    out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
-    print(f"report: {out / 'report.html'}")
+    with output_folder(args.out, force=args.force) as work:  # renamed into place at the end
+        run_demo(robot=args.robot, quick=args.quick, out=work, seed=args.seed)
+    print(f"report: {args.out / 'report.html'}")
     return 0
 
 

@@ -83,6 +83,9 @@ class UncertainParameter:
 
 
 def _check_sigma(name: str, sigma) -> float:
+    if isinstance(sigma, bool) or not isinstance(sigma, (int, float)):  # not "1" or true
+        raise UncertaintyError(f"{name}: sigma_percent must be a number, got {sigma!r}",
+                               element=name, value=sigma)  # fmt: skip
     try:
         s = float(sigma)
     except (TypeError, ValueError) as exc:

@@ -17,6 +17,8 @@ finite numbers, mass, inertia, axis, limits, dynamics        :class:`UrdfValueEr
 joint type in revolute / prismatic / continuous / fixed      :class:`UrdfJointTypeError`
 mesh files confined to the robot's package                   :class:`UnsafePathError`
 (missing mesh file: :class:`UrdfFileError`)
+mesh formats that cannot name another file (:mod:`.meshes`)  ``UnsupportedMeshError``
+what urdfdom reads the same way (:mod:`.lexical`)            :class:`UrdfXmlError`
 =========================================================  ================================
 
 This module reads the file and its meshes through :mod:`rbctrl.urdf_safety.paths`, parses the
@@ -45,6 +47,13 @@ import defusedxml
 import defusedxml.ElementTree as DET
 
 from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
+from rbctrl.urdf_safety.lexical import (
+    check_attributes,
+    check_markup,
+    check_top_materials,
+    decode_utf8,
+)
+from rbctrl.urdf_safety.meshes import read_meshes
 from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
@@ -108,7 +117,9 @@ def validate_urdf(
     """
     urdf_path = Path(os.path.realpath(os.fspath(path)))
     data = read_untrusted_file(path)
+    check_markup(decode_utf8(data, str(urdf_path)), str(urdf_path))
     root = _parse_xml(data, str(urdf_path))
+    check_attributes(root, str(urdf_path))
     if root.tag != "robot":
         raise UrdfXmlError(f"root element is <{root.tag}>, expected <robot>", element=root.tag)
     robot = _name(root, "robot")
@@ -128,6 +139,7 @@ def validate_urdf(
     root_link = check_tree(link_names, edges)
     joints = tuple(_joint(e, k, p, c) for e, k, (_, p, c) in zip(joint_elems, kinds, edges))
     check_mimics(joints)
+    check_top_materials(root)
     for mat in root.findall("material"):
         _material(mat, "robot")
     urdf_dir = urdf_path.parent
@@ -141,7 +153,9 @@ def validate_urdf(
         dirs = tuple(_package_dir(p) for p in package_dirs)
     links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
     digest = hashlib.sha256(data).hexdigest()
-    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest)
+    meshes = read_meshes([m.get("filename") for e in link_elems for m in _mesh_elems(e)],
+                         urdf_dir, dirs)  # fmt: skip
+    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, meshes)
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
