@@ -39,6 +39,8 @@ __all__ = ["CutSynthesisResult", "lmi_violations", "synthesize_with_cuts"]
 #: Relative LMI tolerance below which a sample counts as satisfying the certificate.
 CUT_TOL = 1e-7
 _CHUNK = 4096
+#: Relative margin δ of the Cholesky screen of :func:`lmi_violations`.
+_SCREEN = 1e-9
 
 
 @dataclass(frozen=True)
@@ -49,7 +51,8 @@ class CutSynthesisResult(SynthesisResult):
         rounds: Re-solves after the first solve (0: the vertices sufficed).
         cut_indices: Per round, the indices of the samples added as vertices.
         sample_fraction: Final share of the given samples with :math:`H_s \\preceq 0`.
-        worst_violation: Final largest relative violation λ_max(H_s)/‖H_s‖ (≤ 0: none).
+        worst_violation: Final largest relative violation λ_max(H_s)/‖H_s‖ (≤ 0: none; an
+            upper bound where the Cholesky screen of :func:`lmi_violations` decided).
         history: Per solve, (vertices, γ, sample_fraction, solve wall time [s]).
         total_time: Wall time of all solves and checks [s].
     """
@@ -75,8 +78,16 @@ class CutSynthesisResult(SynthesisResult):
         return out
 
 
-def lmi_violations(K, gamma: float, W, eta_samples, phi_samples, weights=DEFAULT_WEIGHTS):
+def lmi_violations(
+    K, gamma: float, W, eta_samples, phi_samples, weights=DEFAULT_WEIGHTS, *, screen=False
+):
     """Relative violation λ_max(H_s)/max|λ(H_s)| of the certificate at every sample.
+
+    With ``screen=True`` a sample whose −H_s − δ‖H_s‖_F I (δ = :data:`_SCREEN`) has a
+    Cholesky factor is proved to satisfy the LMI with λ_max(H_s)/max|λ(H_s)| < −δ, and
+    −δ is returned for it (an upper bound of its violation) without its eigenvalues;
+    only the others get ``eigvalsh``. Whether a violation exceeds a tolerance ≥ −δ is
+    decided exactly as without screening.
 
     Args:
         K: Gain, shape (n, 2n), u = −Kx.
@@ -108,9 +119,43 @@ def lmi_violations(K, gamma: float, W, eta_samples, phi_samples, weights=DEFAULT
         AclW = np.concatenate([AclW, -(e @ KW)], axis=1)  # rows: [W[n:]; −ηKW]
         H = AclW + np.swapaxes(AclW, 1, 2) + const
         H[:, n:, n:] += (p @ np.swapaxes(p, 1, 2)) / gamma**2
-        lam = np.linalg.eigvalsh(H)
-        out[lo : lo + _CHUNK] = lam[:, -1] / np.maximum(np.abs(lam).max(axis=1), 1e-300)
+        res = np.empty(len(H))
+        todo = np.arange(len(H))
+        if screen:
+            # −H − δ‖H‖_F I ≻ 0 proves λ_max(H) < −δ‖H‖_F ≤ −δ max|λ(H)|
+            fro = np.sqrt(np.einsum("kij,kij->k", H, H))
+            shifted = -H - (_SCREEN * fro)[:, None, None] * np.eye(2 * n)
+            ok = _positive_definite(shifted)
+            res[ok] = -_SCREEN
+            todo = np.flatnonzero(~ok)
+        if len(todo):
+            lam = np.linalg.eigvalsh(H[todo])
+            res[todo] = lam[:, -1] / np.maximum(np.abs(lam).max(axis=1), 1e-300)
+        out[lo : lo + _CHUNK] = res
     return out
+
+
+def _positive_definite(S: np.ndarray) -> np.ndarray:
+    """Per matrix of a stack, whether its Cholesky factorisation succeeds (LAPACK potrf).
+
+    NumPy's public ``cholesky`` raises for the whole stack when one matrix fails; its
+    gufunc returns NaN factors for that one instead. Without it, ``eigvalsh`` decides.
+    """
+    gufunc = getattr(getattr(np.linalg, "_umath_linalg", None), "cholesky_lo", None)
+    if gufunc is None:  # pragma: no cover - NumPy without the gufunc
+        return np.linalg.eigvalsh(S)[:, 0] > 0
+    with np.errstate(invalid="ignore"):
+        L = gufunc(S, signature="d->d")
+    return np.isfinite(L).all(axis=(1, 2))
+
+
+def _pick(fresh: np.ndarray, viol: np.ndarray, groups, k: int) -> np.ndarray:
+    """The k most violated of ``fresh``, at most one per group label when given."""
+    order = fresh[np.argsort(viol[fresh], kind="stable")[::-1]]
+    if groups is None:
+        return order[:k]
+    _, first = np.unique(groups[order], return_index=True)
+    return order[np.sort(first)][:k]
 
 
 def synthesize_with_cuts(
@@ -122,6 +167,7 @@ def synthesize_with_cuts(
     cuts_per_round: int = 4,
     tol: float = CUT_TOL,
     progress: bool | None = None,
+    groups=None,
     **synthesize_kwargs,
 ) -> CutSynthesisResult:
     """Synthesise on the vertices, then add violating samples as vertices and re-solve.
@@ -133,6 +179,9 @@ def synthesize_with_cuts(
         cuts_per_round: Samples added per round, the most violated first.
         tol: A sample satisfies the LMI when its relative violation is ≤ tol.
         progress: A bar over the rounds on stderr (``None``: only on a terminal).
+        groups: Optional label per sample (e.g. its state index): a round adds at most one
+            sample per label, the most violated, so that the cuts are not near-copies of
+            one model (the violations of a state's parameter draws are alike).
         **synthesize_kwargs: Passed to :func:`rbctrl.synthesis.lmi.synthesize` (region,
             weights, mode, solver, k_bound, region_vertices, ...).
 
@@ -151,6 +200,13 @@ def synthesize_with_cuts(
         )
     eta = np.asarray(eta_samples, dtype=float)
     phi = np.asarray(phi_samples, dtype=float)
+    if groups is not None:
+        groups = np.asarray(groups)
+        if groups.shape != (len(eta),):
+            raise InvalidInputError(
+                f"groups must have one label per sample ({len(eta)}), got {groups.shape}",
+                value=groups.shape,
+            )
     t0 = time.perf_counter()
     vs = list(vertices)
     cuts: list[tuple[int, ...]] = []
@@ -161,7 +217,7 @@ def synthesize_with_cuts(
     while True:
         ts = time.perf_counter()
         res = synthesize(vs, **synthesize_kwargs)
-        viol = lmi_violations(res.K, res.gamma, res.W, eta, phi, res.weights)
+        viol = lmi_violations(res.K, res.gamma, res.W, eta, phi, res.weights, screen=True)
         bad = np.flatnonzero(viol > tol)
         frac = 1.0 - len(bad) / max(1, len(viol))
         history.append((len(vs), res.gamma, frac, time.perf_counter() - ts))
@@ -169,7 +225,7 @@ def synthesize_with_cuts(
         bar(rounds + 1, max_rounds + 1, gamma=f"{res.gamma:.4g}", inside=f"{frac:.3f}")
         if len(fresh) == 0 or rounds >= max_rounds:
             break
-        pick = fresh[np.argsort(viol[fresh])[::-1][:cuts_per_round]]
+        pick = _pick(fresh, viol, groups, cuts_per_round)
         added += [int(i) for i in pick]
         cuts.append(tuple(int(i) for i in pick))
         vs += [error_model(eta[i], 0.5 * (phi[i] + phi[i].T)) for i in pick]

@@ -142,6 +142,7 @@ def worst_case(
     maxiter: int = 30,
     popsize: int = 10,
     polytope=None,
+    progress=None,
 ) -> WorstCase:
     """Maximise ‖T_zw‖∞ of u = −Kx over ξ ∈ [−k_σ, k_σ] (mass parameters) and q in the box.
 
@@ -156,6 +157,8 @@ def worst_case(
             popsize × dimensions, at least 5).
         polytope: Optional :class:`~rbctrl.polytope.build.Polytope` with a ``frame``: reports
             whether the worst plant lies inside it.
+        progress: Called as ``progress(done, total)`` after the starts (done = 1) and after
+            each generation of the evolution (total = maxiter + 1).
     """
     K = np.asarray(K, dtype=float)
     if K.shape != (robot.nv, 2 * robot.nv) or not np.all(np.isfinite(K)):
@@ -179,6 +182,17 @@ def worst_case(
     rng = np.random.default_rng([seed, 11])
     starts = lo + rng.uniform(size=(int(n_start), len(lo))) * (hi - lo)
     vals = np.array([norm(z) for z in starts])
+    total = int(maxiter) + 1
+    gen = [1]
+    if progress is not None:
+        progress(1, total)
+
+    def generation(xk, convergence=None) -> bool:
+        gen[0] = min(gen[0] + 1, total)
+        if progress is not None:
+            progress(gen[0], total)
+        return False
+
     n_pop = max(5, popsize * len(lo))
     order = np.argsort(-vals)
     init = starts[order[:n_pop]]
@@ -203,11 +217,14 @@ def worst_case(
             seed=np.random.default_rng([seed, 12]),
             polish=True,
             tol=1e-8,
+            callback=generation,
         )
         if -res.fun > best:
             best_z = fixed.copy()
             best_z[span] = res.x
             best = float(-res.fun)
+    if progress is not None:
+        progress(total, total)
     eta, phi = plant_model(robot, spec, best_z[:p], best_z[p:])
     inside = None
     if polytope is not None and getattr(polytope, "frame", None) is not None:

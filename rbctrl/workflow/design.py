@@ -14,6 +14,7 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.control.baselines import baseline_gains
 from rbctrl.core.io import write_json
+from rbctrl.core.progress import Progress
 from rbctrl.model.robot import Robot
 from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
@@ -27,7 +28,8 @@ from rbctrl.synthesis.lmi import (
 )
 from rbctrl.synthesis.regions import PoleRegion
 from rbctrl.synthesis.verification import SampleCheck, check_samples
-from rbctrl.workflow.design_file import CONVENTION
+from rbctrl.workflow.design_checks import DesignChecks, run_checks
+from rbctrl.workflow.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 
 __all__ = ["N_CERTIFY", "Design", "run_design"]
@@ -46,6 +48,7 @@ class Design:
     result: SynthesisResult
     check: SampleCheck
     baselines: dict
+    checks: DesignChecks
 
     @property
     def robot(self) -> Robot:
@@ -59,7 +62,8 @@ class Design:
         D1 = np.zeros((C.shape[0], robot.nv))
         unc = self.uncertainty.to_dict()
         region = None if res.region is None else res.region.to_dict()
-        return {
+        out = {
+            "format_version": FORMAT_VERSION,
             "rbctrl_version": __version__,
             "robot": {
                 "name": robot.name,
@@ -115,9 +119,17 @@ class Design:
                 "fresh_stable_fraction": self.check.stable_fraction,
                 "fresh_within_gamma_fraction": self.check.within_gamma_fraction,
                 "fresh_worst_norm": self.check.worst_norm,
+                "status": self.status(),
             },
             "baselines": self.baselines,
+            **self.checks.to_dict(),
         }
+        return out
+
+    def status(self) -> str:
+        """ "verified" when :meth:`certified` holds, else "not verified" (what design.json
+        records and :func:`rbctrl.workflow.design_file.load_design` recomputes)."""
+        return design_status(self.certified())
 
     def certified(self) -> bool:
         """Every vertex norm ≤ γ(1 + 1e-4), all fresh plants stable, ≥ 99 % within γ."""
@@ -145,11 +157,12 @@ class Design:
             f"K (u = -K x) =\n{k_text}",
             f"closed-loop poles over the vertices: Re in [{poles.real.min():.4g}, "
             f"{poles.real.max():.4g}], |s| <= {np.abs(poles).max():.4g}",
-            f"certificate: vertex norms <= {np.max(res.hinf_norms):.4g}; "
+            f"checks: vertex norms <= {np.max(res.hinf_norms):.4g}; "
             f"{self.check.n} fresh plants: {100 * self.check.stable_fraction:.1f} % stable, "
-            f"{100 * self.check.within_gamma_fraction:.1f} % within gamma -> "
-            f"{'CERTIFIED' if self.certified() else 'NOT certified'}",
+            f"{100 * self.check.within_gamma_fraction:.1f} % within gamma ({self.status()})",
         ]
+        lines += [f"certificate -> {self.checks.headline()}"]
+        lines += self.checks.lines()[1:]
         for name, b in self.baselines.items():
             lines.append(f"baseline {name}: gamma = {b['gamma']:.4g} on the same polytope")
         return "\n".join(lines)
@@ -181,12 +194,16 @@ def run_design(
     out: str | os.PathLike[str] | None = None,
     verbose: bool = False,
     unc: UncertaintyResult | None = None,
+    quick: bool = False,
 ) -> Design:
     """Sample, build the polytope, synthesise K, certify on fresh plants, write design.json.
 
     With ``paper=True`` Eq. (35) is solved literally (C = I, D = 0, no region) on the
     paper's two-vertex polytope unless another ``polytope`` is named. ``k_bound`` bounds the
     spectral norm ‖K‖₂ (conservatively, see :func:`rbctrl.synthesis.lmi.synthesize`).
+    ``quick`` shortens the worst-case search
+    (:data:`rbctrl.workflow.design_checks.WORST_CASE_BUDGET`); the certificates are the
+    same. ``verbose`` shows progress bars and warnings.
     """
     if unc is None:
         unc = run_uncertainty(
@@ -208,6 +225,7 @@ def run_design(
     kwargs = {"region": _region(alpha, radius, damping), "weights": weights}
     if k_bound is not None and not paper:
         kwargs["k_bound"] = k_bound
+    bars = True if verbose else None
     with warnings.catch_warnings():
         if not verbose:
             warnings.simplefilter("ignore")
@@ -216,13 +234,43 @@ def run_design(
         else:
             # Cutting planes: build samples outside the polytope that violate the LMI
             # become vertices (none for a box, which contains every sample).
-            result = synthesize_with_cuts(poly.vertices, unc.samples.eta, unc.samples.phi, **kwargs)
-    step = max(1, len(unc.fresh.eta) // N_CERTIFY)
-    check = check_samples(
-        result.K, result.gamma, unc.fresh.eta[::step], unc.fresh.phi[::step], result.weights
-    )
-    baselines = baseline_gains(unc.robot.nv, result.vertices, result.weights)
-    design = Design(unc, poly, cov, result, check, baselines)
+            # A round adds at most one sample per state (the samples are state-major).
+            groups = np.repeat(
+                np.arange(unc.samples.n_state_samples), unc.samples.n_parameter_samples
+            )
+            result = synthesize_with_cuts(
+                poly.vertices,
+                unc.samples.eta,
+                unc.samples.phi,
+                progress=bars,
+                groups=groups,
+                **kwargs,
+            )
+        step = max(1, len(unc.fresh.eta) // N_CERTIFY)
+        check = check_samples(
+            result.K,
+            result.gamma,
+            unc.fresh.eta[::step],
+            unc.fresh.phi[::step],
+            result.weights,
+            progress=Progress("fresh-plant check", enabled=bars, unit="plant"),
+        )
+        baselines = baseline_gains(unc.robot.nv, result.vertices, result.weights)
+        checks = run_checks(
+            unc.robot,
+            unc.spec,
+            result,
+            poly,
+            cov,
+            len(unc.fresh.eta),
+            check,
+            len(unc.samples.eta),
+            seed=seed,
+            quick=quick,
+            k_bound=k_bound is not None and not paper,
+            progress=bars,
+        )
+    design = Design(unc, poly, cov, result, check, baselines, checks)
     if out is not None:
         write_json(out, design.to_dict())
     return design
