@@ -83,6 +83,33 @@ def campaign_scaling(quick: bool) -> dict:
     }
 
 
+def design_end_to_end_rows(quick: bool) -> list[dict]:
+    """``run_design`` end to end (sampling, cutting planes, fresh plants, worst case,
+    sampled-data check) on UR5 and the 7-joint xArm7: wall time against CPU time.
+
+    The ratio wall/CPU shows how much of the wall time the machine's load added (the
+    design is single-threaded: on an idle machine the ratio is about 1).
+    """
+    from rbctrl.workflow.design import run_design
+
+    n_par, n_st = (200, 50) if quick else (1000, 100)
+    rows = []
+    for name in ("ur5", "xarm7"):
+        t0, c0 = time.perf_counter(), time.process_time()
+        run_design(name, n_parameters=n_par, n_states=n_st, quick=quick)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        rows.append(
+            {
+                "name": f"design_end_to_end_{name}{'_quick' if quick else ''}",
+                "value": wall,
+                "unit": "s wall (baseline: CPU s)",
+                "baseline": cpu,
+                "ratio": wall / cpu,
+            }
+        )
+    return rows
+
+
 def optional_rows(quick: bool) -> list[dict]:
     """Rows of later layers (synthesis, simulation), when those are installed."""
     rows = []
@@ -324,6 +351,7 @@ def main(argv: list[str] | None = None) -> int:
     rows += optional_rows(args.quick)
     rows += lmi_blas_threads(args.quick)
     rows.append(campaign_scaling(args.quick))
+    rows += design_end_to_end_rows(args.quick)
     print(f"{'name':<32}{'value':>14}{'unit':>22}{'baseline':>14}{'ratio':>10}")
     for r in rows:
         print(

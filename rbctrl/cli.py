@@ -67,6 +67,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--rho", type=float, help="control penalty in z = [x; rho u]")
     p.add_argument("--k-bound", type=float, help="bound on the spectral norm of K")
     p.add_argument("--paper", action="store_true", help="solve Eq. (35) literally")
+    p.add_argument(
+        "--quick", action="store_true", help="200 x 50 samples, shorter worst-case search"
+    )
     p.add_argument("--out", type=Path, required=True, metavar="design.json")
 
     p = add("simulate", "Simulate H-infinity vs PD: the paper's experiments (Figs. 3-7).")
@@ -141,11 +144,12 @@ def _uncertainty(args) -> int:
 def _design(args) -> int:
     from rbctrl.workflow.design import run_design
 
+    quick = getattr(args, "quick", False)
     design = run_design(
         args.robot,
         uncertainty=args.uncertainty,
-        n_parameters=args.samples,
-        n_states=args.states,
+        n_parameters=200 if quick and args.samples == 1000 else args.samples,
+        n_states=50 if quick and args.states == 100 else args.states,
         seed=args.seed,
         polytope=args.polytope,
         alpha=args.alpha,
@@ -156,6 +160,7 @@ def _design(args) -> int:
         paper=args.paper,
         out=args.out,
         verbose=True,
+        quick=quick,
     )
     print(design.summary())
     print(f"wrote {args.out}")

@@ -91,3 +91,23 @@ def test_round_limit_and_validation(rr_models):
         synthesize_with_cuts(verts, eta, phi, cuts_per_round=0)
     with pytest.raises(InvalidInputError, match="shape"):
         lmi_violations(res.K, res.gamma, res.W, eta[:, :1], phi, res.weights)
+
+
+def test_cholesky_screen_decides_as_eigvalsh(rr):
+    """With the Cholesky screen every sample is classified against the tolerance exactly as
+    by eigvalsh, and screened values are upper bounds of the exact violations."""
+    from rbctrl.polytope.build import build_polytope
+    from rbctrl.synthesis.cutting_plane import CUT_TOL, lmi_violations
+    from rbctrl.synthesis.lmi import synthesize
+    from rbctrl.uncertainty.sampling import sample_error_models
+    from rbctrl.uncertainty.spec import load_spec
+
+    spec = load_spec(rr, rr.urdf_path.with_suffix(".uncertainty.toml"))
+    samples = sample_error_models(rr, spec, 60, 30, seed=2)
+    res = synthesize(build_polytope(samples, "paper").vertices)
+    args = (res.K, res.gamma, res.W, samples.eta, samples.phi, res.weights)
+    exact = lmi_violations(*args)
+    fast = lmi_violations(*args, screen=True)
+    assert np.array_equal(exact > CUT_TOL, fast > CUT_TOL)
+    assert np.all(fast >= exact - 1e-15)
+    assert (exact > CUT_TOL).any() and (exact < 0).any()

@@ -51,3 +51,27 @@ def test_check_samples_counts_unstable_plants():
     res = check_samples(K, 10.0, eta, phi, Weights())
     assert res.n == 2 and res.stable_fraction == 0.5 and res.worst_norm == np.inf
     assert res.max_real_pole > 0
+
+
+def test_batched_check_matches_per_plant_norms(rr):
+    """The batched Hamiltonian test decides each plant as its own hinf_norm does, and its
+    worst norm is the largest of the per-plant norms (to 1e-7), at several levels γ."""
+    from rbctrl.polytope.build import build_polytope, error_model
+    from rbctrl.synthesis.lmi import synthesize
+    from rbctrl.synthesis.verification import closed_loop
+    from rbctrl.uncertainty.sampling import sample_error_models
+    from rbctrl.uncertainty.spec import load_spec
+
+    spec = load_spec(rr, rr.urdf_path.with_suffix(".uncertainty.toml"))
+    samples = sample_error_models(rr, spec, 40, 20, seed=5)
+    res = synthesize(build_polytope(samples, "box").vertices)
+    eta, phi = samples.eta[::4], samples.phi[::4]
+    C, D = res.weights.matrices(2)
+    norms = np.array(
+        [hinf_norm(*closed_loop(error_model(e, p), res.K, C, D)) for e, p in zip(eta, phi)]
+    )
+    for g in (res.gamma, np.median(norms), 0.999 * norms.max(), 0.5 * norms.min()):
+        chk = check_samples(res.K, g, eta, phi, res.weights, chunk=37)
+        assert chk.within_gamma_fraction == np.mean(norms <= g * (1 + 1e-4))
+        assert chk.worst_norm == pytest.approx(norms.max(), rel=1e-7)
+        assert chk.stable_fraction == 1.0 and chk.n == len(eta)

@@ -91,21 +91,25 @@ def test_unknown_worst_parameter_is_refused(rr, tmp_path):
         export_plants(rr, _spec(rr), 1, 0, tmp_path, worst={"nope.mass": 1.0})
 
 
-def test_design_file_plants_match_the_design_spec(rr, tmp_path):
-    """Plants exported from a design.json are those of its uncertainty block and seed, and
-    the manifest names the design."""
-    spec = _spec(rr)
-    doc = {
-        "robot": {"name": rr.name, "urdf": str(rr.urdf_path), "nv": rr.nv,
-                  "joints": list(rr.joint_names), "tip": rr.tip},
-        "controller": {"K": np.zeros((2, 4)).tolist(), "gamma": 1.5, "status": "optimal",
-                       "solver": "IPM"},
-        "baselines": {"pd": {"K": np.zeros((2, 4)).tolist()}},
-        "uncertainty": {**spec.to_dict(), "seed": 7},
-    }  # fmt: skip
-    path = tmp_path / "design.json"
-    path.write_text(json.dumps(doc))
+def test_design_file_plants_match_the_design_spec(rr_design, tmp_path):
+    """Plants exported from a design.json are those of its uncertainty block and seed, the
+    last is its worst-case plant, and the manifest names the design."""
+    design, path = rr_design
+    doc = json.loads(path.read_text())
     out = export_design_plants(path, 3, tmp_path / "plants")
-    assert list(out.values) == plant_values(rr, design_spec(doc), 3, 7)
+    seed = doc["uncertainty"]["seed"]
+    robot = design.robot
+    assert list(out.values[:3]) == plant_values(robot, design_spec(doc), 3, seed)
+    assert out.urdfs[-1].name == "worst.urdf" and len(out.urdfs) == 4
+    for name, value in doc["worst_plant"].items():
+        assert out.values[-1][name] == pytest.approx(value, rel=1e-12)
+    again = robot.from_urdf(out.urdfs[-1], package_dirs=robot.package_dirs)
+    masses = again.link_masses
+    for name, value in doc["worst_plant"].items():
+        assert masses[name.rsplit(".", 1)[0]] == pytest.approx(value, rel=1e-9)
     manifest = json.loads(out.manifest.read_text())
-    assert manifest["design"] == {"file": "design.json", "gamma": 1.5, "solver": "IPM"}
+    assert manifest["design"] == {
+        "file": "design.json",
+        "gamma": doc["controller"]["gamma"],
+        "solver": doc["controller"]["solver"],
+    }
