@@ -143,6 +143,7 @@ def worst_case(
     popsize: int = 10,
     polytope=None,
     progress=None,
+    polish: bool = True,
 ) -> WorstCase:
     """Maximise ‖T_zw‖∞ of u = −Kx over ξ ∈ [−k_σ, k_σ] (mass parameters) and q in the box.
 
@@ -159,6 +160,8 @@ def worst_case(
             whether the worst plant lies inside it.
         progress: Called as ``progress(done, total)`` after the starts (done = 1) and after
             each generation of the evolution (total = maxiter + 1).
+        polish: Polish the best member by L-BFGS-B (finite-difference gradients: about
+            half the evaluations of a short search).
     """
     K = np.asarray(K, dtype=float)
     if K.shape != (robot.nv, 2 * robot.nv) or not np.all(np.isfinite(K)):
@@ -215,7 +218,7 @@ def worst_case(
             init=init[:, span],
             maxiter=int(maxiter),
             seed=np.random.default_rng([seed, 12]),
-            polish=True,
+            polish=bool(polish),
             tol=1e-8,
             callback=generation,
         )

@@ -32,10 +32,13 @@ from rbctrl.workflow.design_checks import DesignChecks, run_checks
 from rbctrl.workflow.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.workflow.pipeline import UncertaintyResult, run_uncertainty
 
-__all__ = ["N_CERTIFY", "Design", "run_design"]
+__all__ = ["N_CERTIFY", "QUICK_CUTS", "Design", "run_design"]
 
 #: Fresh plants used to certify a design (the H∞ norm of each is computed independently).
 N_CERTIFY = 1000
+#: Cutting planes in quick mode: fewer re-solves, more cuts each (the certificates then say
+#: whether every build sample was reached).
+QUICK_CUTS = {"max_rounds": 3, "cuts_per_round": 6}
 
 
 @dataclass(frozen=True)
@@ -201,9 +204,10 @@ def run_design(
     With ``paper=True`` Eq. (35) is solved literally (C = I, D = 0, no region) on the
     paper's two-vertex polytope unless another ``polytope`` is named. ``k_bound`` bounds the
     spectral norm ‖K‖₂ (conservatively, see :func:`rbctrl.synthesis.lmi.synthesize`).
-    ``quick`` shortens the worst-case search
-    (:data:`rbctrl.workflow.design_checks.WORST_CASE_BUDGET`); the certificates are the
-    same. ``verbose`` shows progress bars and warnings.
+    ``quick`` shortens the cutting planes (:data:`QUICK_CUTS`) and the worst-case search
+    (:data:`rbctrl.workflow.design_checks.WORST_CASE_BUDGET`); the certificates are
+    computed the same way and state what the shorter design reached. ``verbose`` shows
+    progress bars and warnings.
     """
     if unc is None:
         unc = run_uncertainty(
@@ -244,6 +248,7 @@ def run_design(
                 unc.samples.phi,
                 progress=bars,
                 groups=groups,
+                **(QUICK_CUTS if quick else {}),
                 **kwargs,
             )
         step = max(1, len(unc.fresh.eta) // N_CERTIFY)

@@ -38,8 +38,9 @@ __all__ = ["CONTROL_PERIOD", "POLYTOPE_COVERAGE", "DesignChecks", "run_checks"]
 CONTROL_PERIOD = 1e-3
 #: Fresh-sample coverage from which the polytope certificate is the headline guarantee.
 POLYTOPE_COVERAGE = 0.99
-#: Worst-case search budgets (starts, generations, population factor): full and quick.
-WORST_CASE_BUDGET = {"full": (128, 6, 5), "quick": (48, 3, 4)}
+#: Worst-case search budgets (starts, generations, population factor, L-BFGS-B polish):
+#: full and quick.
+WORST_CASE_BUDGET = {"full": (128, 6, 5, True), "quick": (48, 3, 4, False)}
 
 
 @dataclass(frozen=True)
@@ -158,7 +159,7 @@ def run_checks(
         )
     else:
         scenario = scenario_certificate(result, n_build, k_bound=k_bound)
-    n_start, maxiter, popsize = WORST_CASE_BUDGET["quick" if quick else "full"]
+    n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
     bar = Progress("worst-case search", enabled=progress, unit="gen")
     worst = worst_case(
         robot,
@@ -172,6 +173,7 @@ def run_checks(
         seed=seed,
         polytope=polytope,
         progress=bar,
+        polish=polish,
     )
     bar.close()
     sd = check_sampled_data(result, CONTROL_PERIOD)
