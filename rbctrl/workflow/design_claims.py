@@ -37,8 +37,7 @@ from rbctrl.synthesis.result import HINF_RTOL
 from rbctrl.synthesis.sampled_data import check_sampled_data
 from rbctrl.synthesis.verification import closed_loop, hinf_norm
 from rbctrl.workflow.design_checks import POLYTOPE_COVERAGE
-from rbctrl.workflow.design_file import design_status
-from rbctrl.workflow.design_schema import matrix, number
+from rbctrl.workflow.design_schema import design_status, matrix, number
 
 __all__ = ["CLAIM_RTOL", "verify_claims"]
 

@@ -27,6 +27,13 @@ import numpy as np
 from rbctrl.errors import DesignFileError, RbctrlError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
+from rbctrl.workflow.design_claims import verify_claims
+from rbctrl.workflow.design_schema import (
+    FORMAT_VERSION,
+    check_robot_block,
+    check_schema,
+    design_status,
+)
 
 __all__ = [
     "CONVENTION",
@@ -41,8 +48,6 @@ __all__ = [
 ]
 
 CONVENTION = "x = [e; de], e = q_ref - q, u = -K x"
-#: Version of the design.json layout this rbctrl writes and reads.
-FORMAT_VERSION = 2
 #: Largest design file accepted [bytes].
 MAX_DESIGN_BYTES = 64 * 1024 * 1024
 REQUIRED_KEYS = {
@@ -55,11 +60,6 @@ REQUIRED_KEYS = {
     "worst_case": ("norm", "eta", "phi"),
     "sampled_data": ("dt", "spectral_radius", "hinf_norms"),
 }
-
-
-def design_status(verified: bool) -> str:
-    """The ``verification.status`` word: "verified" or "not verified"."""
-    return "verified" if verified else "not verified"
 
 
 @dataclass(frozen=True)
@@ -184,9 +184,6 @@ def load_design(
             URDF would not get on the command line, another robot, or a claim (γ, status,
             norms, certificates, worst case, sampled-data check) that does not hold.
     """
-    from rbctrl.workflow.design_claims import verify_claims
-    from rbctrl.workflow.design_schema import check_robot_block, check_schema
-
     data = read_design_json(path)
     version = data.get("format_version")
     if version != FORMAT_VERSION or isinstance(version, bool):

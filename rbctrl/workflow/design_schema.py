@@ -15,12 +15,29 @@ import numpy as np
 from rbctrl.errors import DesignFileError, RbctrlError
 from rbctrl.synthesis.weights import Weights
 
-__all__ = ["MAX_JOINTS", "MAX_VERTICES", "check_robot_block", "check_schema", "matrix", "number"]
+__all__ = [
+    "FORMAT_VERSION",
+    "MAX_JOINTS",
+    "MAX_VERTICES",
+    "check_robot_block",
+    "check_schema",
+    "design_status",
+    "matrix",
+    "number",
+]
+
+#: Version of the design.json layout this rbctrl writes and reads.
+FORMAT_VERSION = 2
 
 #: Largest number of vertices accepted (bounds the work of re-verification).
 MAX_VERTICES = 4096
 #: Largest number of joints accepted.
 MAX_JOINTS = 32
+
+
+def design_status(verified: bool) -> str:
+    """The ``verification.status`` word: "verified" or "not verified"."""
+    return "verified" if verified else "not verified"
 
 
 def _bad(path, msg: str, value=None) -> DesignFileError:
