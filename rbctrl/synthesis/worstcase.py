@@ -226,7 +226,7 @@ def worst_case(
             best_z = fixed.copy()
             best_z[span] = res.x
             best = float(-res.fun)
-    if progress is not None:
+    if progress is not None and gen[0] < total:  # the evolution converged early
         progress(total, total)
     eta, phi = plant_model(robot, spec, best_z[:p], best_z[p:])
     inside = None
