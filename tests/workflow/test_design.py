@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from rbctrl.synthesis.lmi import GainBlowupWarning
+from rbctrl.synthesis.sampled_data import SampledDataWarning
 from rbctrl.workflow.design import run_design
 from rbctrl.workflow.design_file import load_design
 from rbctrl.workflow.pipeline import run_uncertainty
@@ -61,9 +62,12 @@ def test_baselines_on_the_same_polytope(rr_design):
 
 
 def test_paper_mode_blows_up(rr_unc):
-    """Eq. (35) solved literally on the paper's vertices drives the gains past 1e4."""
-    with pytest.warns(GainBlowupWarning):
+    """Eq. (35) solved literally on the paper's vertices drives the gains past 1e4, and the
+    poles past the Nyquist rate of the 1 ms control period."""
+    with pytest.warns(GainBlowupWarning), pytest.warns(SampledDataWarning):
         design = run_design(rr_unc.robot, unc=rr_unc, paper=True, verbose=True)
+    assert design.checks.sampled_data.nyquist_ratio > 1.0
+    assert design.checks.scenario is None
     assert design.polytope.method == "paper"
     assert np.abs(design.result.K).max() > 1e4
 
