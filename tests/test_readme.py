@@ -34,7 +34,7 @@ def test_readme_api_example_runs(tmp_path, monkeypatch):
     with contextlib.redirect_stdout(out):
         exec(compile(api_example(), str(README), "exec"), scope)
     text = out.getvalue()
-    assert "CERTIFIED" in text and "NOT certified" not in text
+    assert "polytope certificate" in text and "NOT" not in text
     design, step = scope["design"], scope["step"]
     assert [c.name for c in step.controllers] == ["hinf", "pd", "paper", "mine"]
     rms = {c.name: step.metrics[c.name].rms_error for c in step.controllers}

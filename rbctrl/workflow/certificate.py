@@ -44,6 +44,9 @@ class Certificate:
         The verdict above.
     details : Mapping
         The ``verification`` block of design.json as written (every check the design ran).
+    named : str
+        The named certificates of design.json's ``certificates`` block, as one sentence
+        (polytope / sampled / scenario and how strong); empty for an older file.
     """
 
     gamma: float
@@ -54,6 +57,7 @@ class Certificate:
     worst_norm: float
     holds: bool
     details: Mapping = field(default_factory=dict, repr=False)
+    named: str = ""
 
     @classmethod
     def from_dict(cls, data: Mapping, holds: bool | None = None) -> Certificate:
@@ -75,13 +79,15 @@ class Certificate:
             read_norm(ver["fresh_worst_norm"]),
             bool(holds),
             copy.deepcopy(dict(ver)),
+            str((data.get("certificates") or {}).get("text", "")),
         )
 
     def describe(self) -> str:
-        """One line: vertex norms, fresh plants, verdict."""
-        return (
+        """One line: which certificate and how strong, vertex norms, fresh plants, verdict."""
+        checks = (
             f"vertex norms <= {max(self.vertex_norms):.4g} (gamma = {self.gamma:.4g}); "
             f"{self.n_fresh} fresh plants: {100 * self.stable_fraction:.1f} % stable, "
             f"{100 * self.within_gamma_fraction:.1f} % within gamma -> "
-            f"{'CERTIFIED' if self.holds else 'NOT certified'}"
+            f"{'verified' if self.holds else 'NOT verified'}"
         )
+        return f"{self.named}; {checks}" if self.named else checks

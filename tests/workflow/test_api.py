@@ -43,7 +43,7 @@ def test_certificate_criterion_matches_the_record(quick_design):
     assert again.holds == quick_design.run.certified()
     assert again.vertex_norms == quick_design.certificate.vertex_norms
     assert max(again.vertex_norms) <= again.gamma * (1 + 1e-4)
-    assert "CERTIFIED" in again.describe()
+    assert "-> verified" in again.describe() and "certificate" in again.describe()
 
 
 def test_spec_object_and_path_give_the_same_design(quick_design):
@@ -70,7 +70,7 @@ def test_save_load_round_trip(quick_design, tmp_path):
         assert np.array_equal(a.A, b.A) and np.array_equal(a.B1, b.B1)
     assert dataclasses.astuple(back.certificate) == dataclasses.astuple(quick_design.certificate)
     assert back.weights == quick_design.weights
-    assert str(path) in back.summary() and "CERTIFIED" in back.summary()
+    assert str(path) in back.summary() and "-> verified" in back.summary()
     with pytest.raises(DesignFileError, match="holds no samples"):
         back.uncertainty  # noqa: B018
 
@@ -197,5 +197,5 @@ def test_load_refuses_a_broken_certificate_or_polytope(quick_design, tmp_path, b
         data[block][key] = value
     path = tmp_path / "broken.json"
     write_json(path, data)
-    with pytest.raises(DesignFileError, match="broken.json: polytope vertices or verification"):
+    with pytest.raises(DesignFileError, match="broken.json"):  # the schema or the API check
         rbctrl.Design.load(path)

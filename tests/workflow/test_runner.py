@@ -100,19 +100,25 @@ def test_claims_and_outcome_are_per_joint(sim_dir):
     assert dist["tau_d_Nm"] == [1.0, 1.0] and dist["scale"] == 1.0
 
 
-def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(design_path, tmp_path, capsys):
-    """With a destabilising K in design.json, simulate still writes results.json, records
-    the divergence per experiment, fails rbctrl's claims and exits with 3."""
-    from rbctrl.cli import main
+def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
+    design_path, tmp_path, capsys, monkeypatch
+):
+    """With a destabilising K in place of rbctrl's, simulate still writes results.json,
+    records the divergence per experiment, fails rbctrl's claims, and the CLI exits with 3.
 
-    data = json.loads(design_path.read_text())
+    (A design.json carrying such a K is refused on load, so the K is swapped in memory.)"""
+    import dataclasses
+
+    import rbctrl.workflow.runner as runner
+    from rbctrl.cli import main
+    from rbctrl.workflow.design_file import load_design
+
+    loaded = load_design(design_path)
     kp, kd = 900.0, 60.0
-    data["controller"]["K"] = np.hstack([-kp * np.eye(2), -kd * np.eye(2)]).tolist()
-    bad = tmp_path / "bad.json"
-    bad.write_text(json.dumps(data))
+    bad_k = np.hstack([-kp * np.eye(2), -kd * np.eye(2)])
+    bad = dataclasses.replace(loaded, gains={**loaded.gains, "hinf": bad_k})
     out = tmp_path / "sim"
-    code = main(["simulate", str(bad), "--quick", "--plants", "2", "--out", str(out)])
-    assert code == 3
+    sim = run_simulate(bad, quick=True, plants=2, out=out)
     res = json.loads((out / "results.json").read_text())
     for name in ("step", "circle", "disturbance", "monte_carlo"):
         entry = res["experiments"][name]["hinf"]
@@ -121,5 +127,8 @@ def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(design_path, tmp_path, 
         assert res["experiments"][name]["pd"]["diverged"] is False
     assert set(res["outcome"]["hinf_diverged"]) == {"step", "circle", "disturbance", "monte_carlo"}
     assert all(c["verdict"] == "fails" for c in res["claims"].values())
+    monkeypatch.setattr(runner, "run_simulate", lambda *a, **k: sim)
+    code = main(["simulate", str(design_path), "--quick", "--out", str(tmp_path / "cli")])
+    assert code == 3
     printed = capsys.readouterr().out
     assert "FAILED: rbctrl's K diverged in disturbance" in printed
