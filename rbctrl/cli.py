@@ -10,6 +10,7 @@ import argparse
 import json
 import os
 import sys
+import warnings
 from pathlib import Path
 
 from rbctrl._version import __version__
@@ -52,6 +53,7 @@ def _parser() -> argparse.ArgumentParser:
 
     p = add("info", "Degrees of freedom, joints, masses, friction and limits of an arm.")
     p.add_argument("robot", help="URDF path or robot name (rr_planar, ur5, panda, ...)")
+    _robot_options(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of text")
 
     p = add("uncertainty", "Monte Carlo bounds of eta, lambda, phi (Tables 2-4) and coverage.")
@@ -93,6 +95,7 @@ def _parser() -> argparse.ArgumentParser:
 
     p = add("demo", "The paper's whole case study: tables, design, experiments, report.")
     p.add_argument("--robot", default="rr_planar", help="URDF path or robot name")
+    _robot_options(p)
     p.add_argument("--quick", action="store_true", help="fewer samples, shorter runs")
     p.add_argument("--out", type=Path, default=Path("rbctrl-out"), metavar="DIR")
     p.add_argument("--seed", type=int, default=0)
@@ -101,17 +104,41 @@ def _parser() -> argparse.ArgumentParser:
 
 def _robot_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("robot", help="URDF path or robot name (rr_planar, ur5, panda, ...)")
+    _robot_options(p)
     p.add_argument("--uncertainty", type=Path, metavar="FILE", help="uncertainty TOML")
     p.add_argument("--samples", type=int, default=1000, help="parameter samples N")
     p.add_argument("--states", type=int, default=100, help="state samples S")
     p.add_argument("--seed", type=int, default=0, help="seed of every random draw")
 
 
+def _robot_options(p: argparse.ArgumentParser) -> None:
+    """How to load a URDF (also read from ``<stem>.robot.toml`` beside it, see README)."""
+    p.add_argument("--package-dir", action="append", type=Path, metavar="DIR",
+                   help="folder holding the packages of package:// URIs (repeatable; "
+                   "default: inferred from the URDF's location)")  # fmt: skip
+    p.add_argument("--tip", metavar="FRAME", help="end-effector frame (for branching trees)")
+    p.add_argument("--lock", action="append", metavar="JOINT",
+                   help="joint to lock at its neutral value (repeatable)")  # fmt: skip
+
+
+def _robot(args, name: str | None = None):
+    """The robot of ``args`` (a Robot when a robot option is given, else the name)."""
+    name = args.robot if name is None else name
+    opts = {"package_dirs": args.package_dir, "tip": args.tip, "locked_joints": args.lock}
+    opts = {k: v for k, v in opts.items() if v is not None}
+    if not opts:
+        return name
+    from rbctrl.model.robot import Robot
+
+    return Robot.from_name(name, **opts)
+
+
 def _info(args) -> int:
     from rbctrl.model.info import robot_info, robot_info_text
     from rbctrl.model.robot import Robot
 
-    robot = Robot.from_name(args.robot)
+    robot = _robot(args)
+    robot = robot if isinstance(robot, Robot) else Robot.from_name(robot)
     if args.json:
         print(json.dumps(robot_info(robot), indent=2))
     else:
@@ -124,7 +151,7 @@ def _uncertainty(args) -> int:
     from rbctrl.workflow.pipeline import run_uncertainty
 
     result = run_uncertainty(
-        args.robot,
+        _robot(args),
         uncertainty=args.uncertainty,
         n_parameters=args.samples,
         n_states=args.states,
@@ -142,7 +169,7 @@ def _design(args) -> int:
     from rbctrl.workflow.design import run_design
 
     design = run_design(
-        args.robot,
+        _robot(args),
         uncertainty=args.uncertainty,
         n_parameters=args.samples,
         n_states=args.states,
@@ -190,7 +217,7 @@ def _animate(args) -> int:
 def _demo(args) -> int:
     from rbctrl.workflow.demo import run_demo
 
-    out = run_demo(robot=args.robot, quick=args.quick, out=args.out, seed=args.seed)
+    out = run_demo(robot=_robot(args), quick=args.quick, out=args.out, seed=args.seed)
     print(f"report: {out / 'report.html'}")
     return 0
 
@@ -205,9 +232,14 @@ COMMANDS = {
 }
 
 
+def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+    return f"rbctrl: warning: {message}\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``rbctrl`` command; returns the exit status."""
     args = _parser().parse_args(argv)
+    warnings.formatwarning = _one_line_warning
     try:
         return COMMANDS[args.command](args)
     except KeyboardInterrupt:

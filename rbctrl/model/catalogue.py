@@ -33,7 +33,9 @@ class RobotSource:
     Attributes:
         name: Short name, e.g. ``"ur5"``.
         urdf: Absolute path of the URDF file.
-        package_dirs: Folders that contain the robot's ROS package(s).
+        package_dirs: Folders that contain the robot's ROS package(s); empty for a URDF
+            path (then they are inferred from its location, see
+            :func:`rbctrl.urdf_safety.paths.infer_package_dirs`).
         uncertainty: Path of a bundled uncertainty specification, if any.
     """
 
@@ -135,7 +137,7 @@ def locate_robot(name_or_path: str | os.PathLike[str]) -> RobotSource:
         return RobotSource(
             name=path.stem,
             urdf=path,
-            package_dirs=(path.parent,),
+            package_dirs=(),  # inferred from the URDF's location, as by Robot.from_urdf
             uncertainty=unc if unc.is_file() else None,
         )
     known = ", ".join(sorted((*BUNDLED_ROBOTS, *EXAMPLE_ROBOTS)))

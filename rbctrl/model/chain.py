@@ -1,14 +1,17 @@
 """Reduce a Pinocchio model to the serial chain that is controlled.
 
-Grippers and fingers are locked at their neutral value by default; a branching tree is
-reduced to the chain from the base to a named ``tip`` frame (else an error lists the
-candidate tips).
+Grippers and fingers are locked at their neutral value by default, recognised by name
+(:data:`DEFAULT_LOCK_PATTERN`) or by structure: joints coupled by ``<mimic>`` (a joint that
+mimics another, and the joint it mimics) are gripper linkages such as Robotiq's *knuckle*
+joints, which one controller input cannot drive independently. A branching tree is reduced
+to the chain from the base to a named ``tip`` frame (else an error lists the candidate tips);
+every joint beyond the tip is locked.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 import pinocchio as pin
 
@@ -31,15 +34,20 @@ def _leaf_frames(model: pin.Model, joints: set[int]) -> list[str]:
 
 
 def reduce_to_chain(
-    model: pin.Model, *, locked_joints: Sequence[str] | None = None, tip: str | None = None
+    model: pin.Model,
+    *,
+    locked_joints: Sequence[str] | None = None,
+    tip: str | None = None,
+    coupled: Collection[str] = (),
 ) -> tuple[pin.Model, str]:
     """The serial chain of ``model`` ending at ``tip``, with other joints locked.
 
     Args:
         model: Full Pinocchio model.
         locked_joints: Joint names to lock; default: names matching
-            :data:`DEFAULT_LOCK_PATTERN`.
+            :data:`DEFAULT_LOCK_PATTERN` and the ``coupled`` joints.
         tip: End-effector frame name, required when the moving joints branch.
+        coupled: Joints coupled by ``<mimic>`` (locked by default, see module doc).
 
     Returns:
         The reduced model and the tip frame name.
@@ -58,7 +66,11 @@ def reduce_to_chain(
             )
     names = list(model.names)
     if locked_joints is None:
-        lock = {j for j in range(1, model.njoints) if DEFAULT_LOCK_PATTERN.search(names[j])}
+        lock = {
+            j
+            for j in range(1, model.njoints)
+            if DEFAULT_LOCK_PATTERN.search(names[j]) or names[j] in coupled
+        }
     else:
         unknown = [n for n in locked_joints if n not in names[1:]]
         if unknown:
@@ -81,10 +93,10 @@ def reduce_to_chain(
         children = [c for c in moving if model.parents[c] == j]
         roots = [c for c in moving if model.parents[c] == 0 or model.parents[c] not in moving]
         if len(children) > 1 or len(roots) > 1:
-            cands = ", ".join(_leaf_frames(model, moving))
+            cands = ", ".join(dict.fromkeys(_leaf_frames(model, moving)))
             raise ModelError(
                 f"the kinematic tree branches at joint {names[j]!r}; name the end-effector "
-                f"with tip=... (candidates: {cands})",
+                f"with tip=... (--tip FRAME; candidates: {cands})",
                 element=names[j],
                 value=cands,
             )

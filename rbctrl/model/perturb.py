@@ -51,7 +51,7 @@ def perturbed_copy(
                 )
             idx = robot.model.idx_vs[robot.model.getJointId(name)]
             target[idx] = finite_scalar(val, f"{label} of {name}", low=0.0)
-    return type(robot)(
+    copy = type(robot)(
         model,
         name=robot.name,
         urdf_path=robot.urdf_path,
@@ -63,3 +63,5 @@ def perturbed_copy(
         visual_loader=robot._visual_loader,
         mesh_files=robot.mesh_files,
     )
+    copy.missing_meshes, copy.locked_joints = robot.missing_meshes, robot.locked_joints
+    return copy

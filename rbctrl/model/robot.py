@@ -17,6 +17,7 @@ Pinocchio's C++ code, which aborts on some bad input instead of raising.
 from __future__ import annotations
 
 import os
+import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -28,8 +29,9 @@ from rbctrl.errors import InvalidInputError, ModelError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.chain import frame_index
 from rbctrl.model.inertials import LinkParameters
-from rbctrl.model.loader import load_urdf
+from rbctrl.model.loader import RobotLoadWarning, load_urdf
 from rbctrl.model.perturb import perturbed_copy
+from rbctrl.model.robot_file import read_robot_file
 
 __all__ = ["Robot"]
 
@@ -82,6 +84,11 @@ class Robot:
         self._visual_model = None
         #: Mesh files the URDF validation confined to the robot's package (real paths).
         self.mesh_files = tuple(Path(p) for p in mesh_files)
+        #: ``(filename, reason)`` of meshes that cannot be used (drawn as stand-ins).
+        self.missing_meshes: tuple[tuple[str, str], ...] = ()
+        #: Joints of the URDF locked by the reduction to the chain.
+        self.locked_joints: tuple[str, ...] = ()
+        self._replaced: tuple = ()
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -99,17 +106,28 @@ class Robot:
         Args:
             path: URDF file (untrusted input: validated before Pinocchio reads it).
             package_dirs: Folders that contain the packages named by ``package://`` URIs.
-                Defaults to the URDF's folder; ``ROS_PACKAGE_PATH`` is never consulted.
+                Default: inferred from the URDF's location (``pkg/urdf/x.urdf`` naming
+                ``package://pkg/...`` gives ``pkg``'s parent); ``ROS_PACKAGE_PATH`` is never
+                consulted. Meshes that cannot be found do not block loading.
             locked_joints: Joints to lock at their neutral value. Default: gripper and
-                finger joints (names containing ``finger``, ``gripper`` or ``hand``).
+                finger joints (names containing ``finger``, ``gripper`` or ``hand``, and
+                joints coupled by ``<mimic>``).
             tip: End-effector frame. Required when the tree branches; defaults to the
                 deepest frame of a serial chain.
             name: Robot name (default: the URDF's ``<robot name>``).
+
+        A robot file ``<stem>.robot.toml`` beside the URDF supplies ``package_dirs``, ``tip``
+        and ``lock`` for the arguments left at None (:mod:`rbctrl.model.robot_file`).
 
         Raises:
             UrdfError: The file fails validation (see :mod:`rbctrl.urdf_safety.checks`).
             ModelError: Branching tree without ``tip``, unknown joints, singular M.
         """
+        spec = read_robot_file(Path(path).expanduser())
+        if spec is not None:
+            package_dirs = spec.package_dirs if package_dirs is None else package_dirs
+            tip = spec.tip if tip is None else tip
+            locked_joints = spec.lock if locked_joints is None else locked_joints
         src = load_urdf(path, package_dirs=package_dirs, locked_joints=locked_joints, tip=tip)
         robot = cls(
             src.model,
@@ -121,6 +139,8 @@ class Robot:
             visual_loader=src.visual_loader,
             mesh_files=src.mesh_files,
         )
+        robot.missing_meshes = src.missing_meshes
+        robot.locked_joints = src.locked_joints
         robot._check_mass_matrix()
         return robot
 
@@ -140,23 +160,53 @@ class Robot:
     def from_name(cls, name_or_path: str | os.PathLike[str], **kwargs) -> Robot:
         """Load the bundled ``"rr_planar"``, an example-robot-data arm, or a URDF path."""
         src = locate_robot(name_or_path)
-        kwargs.setdefault("package_dirs", src.package_dirs)
+        kwargs.setdefault("package_dirs", src.package_dirs or None)
         kwargs.setdefault("name", src.name)
         return cls.from_urdf(src.urdf, **kwargs)
 
     def _check_mass_matrix(self, samples: int = 8) -> None:
-        """M(q) must be positive definite: every moving body needs mass."""
+        """M(q) must be positive definite: every moving joint must move some mass.
+
+        A zero diagonal entry :math:`M_{jj}(q) = 0` means nothing beyond joint j has
+        inertia about its axis; the refusal names the links it moves without an inertial.
+        """
         rng = np.random.default_rng(0)
         for k in range(samples):
             q = self.neutral() if k == 0 else self.random_configuration(rng)
             M = self.mass_matrix(q)
             eig = np.linalg.eigvalsh(M)
             if not np.all(np.isfinite(eig)) or eig[0] <= 1e-12 * max(1.0, eig[-1]):
-                raise ModelError(
-                    f"mass matrix is not positive definite (min eigenvalue {eig[0]:.3g}): "
-                    "some moving body has no mass or inertia",
-                    value=float(eig[0]),
-                )
+                raise ModelError(self._massless_message(M, eig[0]), value=float(eig[0]))
+
+    def _massless_message(self, M: np.ndarray, low: float) -> str:
+        model = self.model
+        bodies = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+        massive = {lp.link for lp in self.links}
+        if not massive:
+            return (
+                f"no moving link has an <inertial> (every moving body has zero mass; links: "
+                f"{', '.join(bodies[:8])}{', ...' if len(bodies) > 8 else ''}): add "
+                "<inertial> elements to the URDF"
+            )
+        scale = max(1.0, float(np.max(np.abs(np.diag(M)))))
+        for j in range(model.njoints - 1, 0, -1):
+            v = model.idx_vs[j]
+            if M[v, v] > 1e-12 * scale:
+                continue
+            subtree = set(model.subtrees[j])
+            moved = [f.name for f in model.frames
+                     if f.type == pin.FrameType.BODY and f.parentJoint in subtree]  # fmt: skip
+            bare = [n for n in moved if n not in massive] or moved
+            name = model.names[j]
+            return (
+                f"link {bare[0]!r} moved by joint {name!r} has no <inertial> (nothing beyond "
+                f"{name!r} has mass or inertia about its axis, so M(q) is singular): add an "
+                f"<inertial> or lock {name!r}"
+            )
+        return (
+            f"mass matrix is not positive definite (min eigenvalue {low:.3g}): the moving "
+            "bodies' inertias are degenerate (e.g. point masses on joint axes)"
+        )
 
     # ------------------------------------------------------------------ description
     @property
@@ -203,8 +253,26 @@ class Robot:
     def visual_model(self) -> pin.GeometryModel | None:
         """Visual geometry (loaded on first use; meshes confined to the package)."""
         if self._visual_model is None and self._visual_loader is not None:
-            self._visual_model = self._visual_loader()
+            built = self._visual_loader()
+            if isinstance(built, tuple):
+                built, self._replaced = built
+                if self._replaced:
+                    lines = "; ".join(r.text() for r in self._replaced)
+                    warnings.warn(
+                        f"{len(self._replaced)} mesh(es) replaced by stand-ins "
+                        f"(rbctrl.model.standins): {lines}",
+                        RobotLoadWarning,
+                        stacklevel=2,
+                    )
+            self._visual_model = built
         return self._visual_model
+
+    @property
+    def replaced_meshes(self) -> tuple:
+        """:class:`~rbctrl.model.standins.Replacement` of every mesh drawn as a stand-in
+        (known once :attr:`visual_model` has been built)."""
+        _ = self.visual_model
+        return self._replaced
 
     def neutral(self) -> np.ndarray:
         """Neutral configuration, shape (nq,)."""

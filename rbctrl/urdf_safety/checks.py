@@ -44,10 +44,17 @@ from pathlib import Path
 import defusedxml
 import defusedxml.ElementTree as DET
 
-from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
+from rbctrl.errors import (
+    UnsafePathError,
+    UrdfFileError,
+    UrdfStructureError,
+    UrdfValueError,
+    UrdfXmlError,
+)
 from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
+    mesh_problem,
     package_name,
     read_untrusted_file,
     resolve_mesh_path,
@@ -87,7 +94,10 @@ _SHAPES = {"box": (), "cylinder": ("radius", "length"), "sphere": ("radius",), "
 
 
 def validate_urdf(
-    path: str | os.PathLike[str], package_dirs: Sequence[str | os.PathLike[str]] | None = None
+    path: str | os.PathLike[str],
+    package_dirs: Sequence[str | os.PathLike[str]] | None = None,
+    *,
+    defer: bool = False,
 ) -> UrdfReport:
     """Validate an untrusted URDF and describe it; raise on the first defect.
 
@@ -99,6 +109,17 @@ def validate_urdf(
             the nearest enclosing folder named ``NAME`` (see
             :func:`rbctrl.urdf_safety.paths.infer_package_dirs`). ``ROS_PACKAGE_PATH`` is
             never read.
+        defer: record, instead of raising, the defects that need not matter for the
+            dynamics: a mesh that is missing, not a regular file, empty or a Git LFS
+            pointer (:attr:`LinkInfo.missing_meshes`), and an inertia that fails the
+            physical checks on a link that may end up locked into a composite body
+            (:attr:`LinkInfo.inertia_problem`; the loader checks the composite). Unsafe
+            paths, malformed numbers and negative masses are refused either way.
+
+    Links welded to the world (the root and links attached to it by fixed joints only)
+    never enter the dynamics: an inertia of theirs that fails the checks (typically a
+    fixed base with mass 0 and a non-zero inertia) is accepted and named in
+    :attr:`UrdfReport.warnings`.
 
     Returns:
         A :class:`UrdfReport`; pass ``report.package_dirs`` on to Pinocchio explicitly.
@@ -139,9 +160,26 @@ def validate_urdf(
         if isinstance(package_dirs, (str, bytes, os.PathLike)):  # one dir, not its characters
             package_dirs = [package_dirs]
         dirs = tuple(_package_dir(p) for p in package_dirs)
-    links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
+    welded = _welded_to_world(root_link, joints)
+    warnings: list[str] = []
+    links = tuple(
+        _link(e, n, urdf_dir, dirs, defer, n in welded, warnings)
+        for e, n in zip(link_elems, link_names)
+    )
     digest = hashlib.sha256(data).hexdigest()
-    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest)
+    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, tuple(warnings))
+
+
+def _welded_to_world(root_link: str, joints: Sequence[JointInfo]) -> set[str]:
+    """The root link and every link reached from it through fixed joints only."""
+    welded, grew = {root_link}, True
+    while grew:
+        grew = False
+        for j in joints:
+            if j.type == "fixed" and j.parent in welded and j.child not in welded:
+                welded.add(j.child)
+                grew = True
+    return welded
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
@@ -231,9 +269,17 @@ def _joint(elem: ET.Element, kind: str, parent: str, child: str) -> JointInfo:
     )  # fmt: skip
 
 
-def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> LinkInfo:
+def _link(
+    elem: ET.Element,
+    name: str,
+    urdf_dir: Path,
+    dirs: Sequence[Path],
+    defer: bool,
+    welded: bool,
+    warnings: list[str],
+) -> LinkInfo:
     where = f"link '{name}'"
-    mass = com = rpy = inertia = None
+    mass = com = rpy = inertia = problem = None
     inertial = _one(elem, "inertial", where)
     if inertial is not None:
         iwhere = f"{where} <inertial>"
@@ -243,17 +289,44 @@ def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> 
         )
         inertia_elem = _one(inertial, "inertia", iwhere, required=True)
         inertia = tuple(number_attr(inertia_elem, k, f"{iwhere} <inertia>") for k in _INERTIA_KEYS)
-        check_inertia(iwhere, mass, inertia)
+        try:
+            check_inertia(iwhere, mass, inertia)
+        except UrdfValueError as exc:
+            if mass < 0 or not (welded or defer):
+                raise
+            if welded:
+                warnings.append(
+                    f"{exc}; accepted: link {name!r} is welded to the world, so its inertia "
+                    "plays no part in the dynamics"
+                )
+            else:
+                problem = str(exc)
     for tag in ("visual", "collision"):
         for shape in elem.findall(tag):
             _geometry(shape, f"{where} <{tag}>")
     for mat in elem.iter("material"):
         _material(mat, where)
-    files = tuple(dict.fromkeys(resolve_mesh_path(m.get("filename"), urdf_dir, dirs)
-                                for m in _mesh_elems(elem)))  # fmt: skip
+    files: dict[Path, None] = {}
+    missing: dict[str, str] = {}
+    for mesh in _mesh_elems(elem):
+        filename = mesh.get("filename")
+        try:
+            found = resolve_mesh_path(filename, urdf_dir, dirs)
+        except UnsafePathError:
+            raise
+        except UrdfFileError as exc:
+            if not defer:
+                raise
+            missing[filename] = str(exc)
+            continue
+        why = mesh_problem(found) if defer else None
+        if why is None:
+            files[found] = None
+        else:
+            missing[filename] = f"mesh filename {filename!r}: {str(found)!r} {why}"
     return LinkInfo(
         name, mass, com, rpy, inertia, bool(elem.findall("visual")),
-        bool(elem.findall("collision")), files,
+        bool(elem.findall("collision")), tuple(files), tuple(missing.items()), problem,
     )  # fmt: skip
 
 

@@ -38,8 +38,10 @@ from pathlib import Path
 from rbctrl.errors import UnsafePathError, UrdfFileError
 
 __all__ = [
+    "LFS_POINTER_PREFIX",
     "MAX_URDF_BYTES",
     "infer_package_dirs",
+    "mesh_problem",
     "package_name",
     "read_untrusted_file",
     "resolve_mesh_path",
@@ -47,6 +49,9 @@ __all__ = [
 
 #: Largest URDF accepted [bytes]. The biggest example-robot-data URDF is ~0.5 MB.
 MAX_URDF_BYTES = 10 * 1024 * 1024
+
+#: First bytes of a Git LFS pointer file (a clone without ``git lfs pull``), per the LFS spec.
+LFS_POINTER_PREFIX = b"version https://git-lfs.github.com/spec/"
 
 _PACKAGE = "package://"
 _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*:")
@@ -133,6 +138,29 @@ def resolve_mesh_path(filename: str, urdf_dir: Path, package_dirs: Sequence[Path
         )
     _require_mesh_file(filename, candidate)
     return candidate
+
+
+def mesh_problem(path: Path) -> str | None:
+    """Why the confined file ``path`` cannot be a mesh (``"is empty"``, …), or None.
+
+    Reads at most 64 bytes (``O_NONBLOCK``): an empty file, or a Git LFS pointer (a small
+    text file starting with :data:`LFS_POINTER_PREFIX` in place of the mesh), is named.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                return "is not a regular file"
+            head = os.read(fd, 64)
+        finally:
+            os.close(fd)
+    except OSError as exc:
+        return f"is unreadable ({exc.strerror or exc})"
+    if not head:
+        return "is empty"
+    if head.startswith(LFS_POINTER_PREFIX):
+        return "is a Git LFS pointer file, not the mesh (fetch it with 'git lfs pull')"
+    return None
 
 
 def infer_package_dirs(urdf_dir: Path, package_names: Iterable[str]) -> tuple[Path, ...]:

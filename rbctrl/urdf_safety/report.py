@@ -62,6 +62,10 @@ class LinkInfo:
         has_visual, has_collision: whether ``<visual>`` / ``<collision>`` elements exist.
         mesh_files: resolved, confined real paths of the visual and collision meshes,
             without duplicates, in document order.
+        missing_meshes: ``(filename, reason)`` of each mesh that could not be used (only
+            recorded by ``validate_urdf(..., defer=True)``; otherwise such a mesh raises).
+        inertia_problem: why the ``<inertial>`` fails the physical checks, when
+            ``defer=True`` left the verdict to the composite body it ends up in; else None.
     """
 
     name: str
@@ -72,6 +76,8 @@ class LinkInfo:
     has_visual: bool
     has_collision: bool
     mesh_files: tuple[Path, ...]
+    missing_meshes: tuple[tuple[str, str], ...] = ()
+    inertia_problem: str | None = None
 
 
 @dataclass(frozen=True)
@@ -85,6 +91,7 @@ class UrdfReport:
         joints, links: :class:`JointInfo` and :class:`LinkInfo` records.
         package_dirs: package dirs used to resolve ``package://`` meshes (real paths).
         sha256: hex SHA-256 of the validated bytes, to tie results to this exact file.
+        warnings: what was accepted although unusual (e.g. a massless fixed base).
     """
 
     path: Path
@@ -94,6 +101,7 @@ class UrdfReport:
     links: tuple[LinkInfo, ...]
     package_dirs: tuple[Path, ...]
     sha256: str
+    warnings: tuple[str, ...] = ()
 
     @property
     def movable_joints(self) -> tuple[JointInfo, ...]:
@@ -104,6 +112,11 @@ class UrdfReport:
     def mesh_files(self) -> tuple[Path, ...]:
         """Every resolved mesh file once, in document order."""
         return tuple(dict.fromkeys(f for link in self.links for f in link.mesh_files))
+
+    @property
+    def missing_meshes(self) -> tuple[tuple[str, str], ...]:
+        """``(filename, reason)`` of every unusable mesh once, in document order."""
+        return tuple(dict((f, r) for link in self.links for f, r in link.missing_meshes).items())
 
     def joint(self, name: str) -> JointInfo:
         """The joint called ``name`` (KeyError if absent)."""

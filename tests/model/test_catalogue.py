@@ -25,8 +25,9 @@ def test_every_example_robot_exists():
 
 
 def test_paths_and_unknown_names(tmp_path):
-    """A path is taken as a URDF; an unknown bare name lists the known ones."""
+    """A path is taken as a URDF (package dirs left to inference); an unknown name lists
+    the known ones."""
     src = locate_robot(tmp_path / "arm.urdf")
-    assert src.name == "arm" and src.package_dirs == (tmp_path,)
+    assert src.name == "arm" and src.package_dirs == ()
     with pytest.raises(ModelError, match="panda"):
         locate_robot("nonsense")

@@ -1,0 +1,89 @@
+"""The robot file: a small TOML beside a URDF that states how to load it, once.
+
+``<stem>.robot.toml`` next to ``<stem>.urdf`` (for ``arm.urdf``: ``arm.robot.toml``) may hold
+
+.. code-block:: toml
+
+    package_dirs = [".."]          # folders holding the packages of package:// URIs,
+                                   # relative to this file's folder
+    tip = "tool0"                  # end-effector frame
+    lock = ["gripper_joint"]       # joints to lock at their neutral value
+
+Every key is optional. :meth:`rbctrl.model.robot.Robot.from_urdf` reads the file when it
+exists; an argument given explicitly (API or ``--package-dir``/``--tip``/``--lock``) wins
+over the file's value of the same key.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import tomllib
+
+from rbctrl.errors import ModelError
+
+__all__ = ["ROBOT_FILE_SUFFIX", "RobotFile", "read_robot_file", "robot_file_path"]
+
+#: Suffix replacing ``.urdf`` in the robot file's name.
+ROBOT_FILE_SUFFIX = ".robot.toml"
+_KEYS = {"package_dirs", "tip", "lock"}
+
+
+@dataclass(frozen=True)
+class RobotFile:
+    """What a robot file says; None where it says nothing.
+
+    Attributes:
+        path: The file.
+        package_dirs: Absolute package folders. tip: End-effector frame. lock: Joints.
+    """
+
+    path: Path
+    package_dirs: tuple[Path, ...] | None = None
+    tip: str | None = None
+    lock: tuple[str, ...] | None = None
+
+
+def robot_file_path(urdf: str | Path) -> Path:
+    """``<folder>/<stem>.robot.toml`` for ``<folder>/<stem>.urdf``."""
+    urdf = Path(urdf)
+    return urdf.with_name(urdf.stem + ROBOT_FILE_SUFFIX)
+
+
+def read_robot_file(urdf: str | Path) -> RobotFile | None:
+    """The robot file beside ``urdf``, or None when there is none.
+
+    Raises:
+        ModelError: Unreadable TOML, an unknown key, or a value of the wrong type.
+    """
+    path = robot_file_path(urdf)
+    if not path.is_file():
+        return None
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise ModelError(f"robot file {str(path)!r}: {exc}", value=str(path)) from exc
+    unknown = sorted(set(data) - _KEYS)
+    if unknown:
+        raise ModelError(
+            f"robot file {str(path)!r}: unknown keys {unknown}; known: {sorted(_KEYS)}",
+            value=unknown,
+        )
+    dirs, tip, lock = data.get("package_dirs"), data.get("tip"), data.get("lock")
+    for key, value, kind in (("package_dirs", dirs, list), ("tip", tip, str), ("lock", lock, list)):
+        ok = value is None or (
+            isinstance(value, kind) and (kind is str or all(isinstance(v, str) for v in value))
+        )
+        if not ok:
+            raise ModelError(
+                f"robot file {str(path)!r}: {key} must be "
+                + ("a string" if kind is str else "a list of strings"),
+                value=value,
+            )
+    return RobotFile(
+        path=path,
+        package_dirs=None if dirs is None else tuple((path.parent / d).resolve() for d in dirs),
+        tip=tip,
+        lock=None if lock is None else tuple(lock),
+    )
