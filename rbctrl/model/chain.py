@@ -87,7 +87,8 @@ def reduce_to_chain(
         parent = model.frames[frame_index(model, tip)].parentJoint
         support = set(model.supports[parent])
         lock |= {j for j in range(1, model.njoints) if j not in support}
-        lock -= support - {0}
+        if locked_joints is None:  # default locks give way to the chain; explicit ones hold
+            lock -= support - {0}
     moving = set(range(1, model.njoints)) - lock
     for j in moving:
         children = [c for c in moving if model.parents[c] == j]

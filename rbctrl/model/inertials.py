@@ -52,8 +52,15 @@ def _inertia_in_link(inertial) -> pin.Inertia:
     inertia_com = (
         np.zeros((3, 3)) if inertial.inertia is None else np.asarray(inertial.inertia, float)
     )
-    # Inertia about the COM expressed in the link frame: R I Rᵀ.
-    return pin.Inertia(float(inertial.mass), xyz, rot @ inertia_com @ rot.T)
+    # Inertia about the COM expressed in the link frame, R I Rᵀ, shifted to the link origin:
+    # I_o = I_c + m (|c|² 1 − c cᵀ). Built from π (pin.Inertia's constructor refuses an
+    # indefinite I_c, which a locked link may have when its composite body is physical).
+    m = float(inertial.mass)
+    if m <= 0.0:  # massless: π would divide by m; its I_c is zero unless welded to the world
+        return pin.Inertia(0.0, xyz, rot @ inertia_com @ rot.T)
+    i_o = rot @ inertia_com @ rot.T + m * (xyz @ xyz * np.eye(3) - np.outer(xyz, xyz))
+    pi = [m, *(m * xyz), i_o[0, 0], i_o[0, 1], i_o[1, 1], i_o[0, 2], i_o[1, 2], i_o[2, 2]]
+    return pin.Inertia.FromDynamicParameters(np.array(pi))
 
 
 def link_parameters(model: pin.Model, urdf: Path | bytes) -> tuple[LinkParameters, ...]:

@@ -32,6 +32,7 @@ from rbctrl.model.inertials import LinkParameters
 from rbctrl.model.loader import RobotLoadWarning, load_urdf
 from rbctrl.model.perturb import perturbed_copy
 from rbctrl.model.robot_file import read_robot_file
+from rbctrl.model.standins import replacement_summary
 
 __all__ = ["Robot"]
 
@@ -257,13 +258,7 @@ class Robot:
             if isinstance(built, tuple):
                 built, self._replaced = built
                 if self._replaced:
-                    lines = "; ".join(r.text() for r in self._replaced)
-                    warnings.warn(
-                        f"{len(self._replaced)} mesh(es) replaced by stand-ins "
-                        f"(rbctrl.model.standins): {lines}",
-                        RobotLoadWarning,
-                        stacklevel=2,
-                    )
+                    warnings.warn(replacement_summary(self._replaced), RobotLoadWarning, 2)
             self._visual_model = built
         return self._visual_model
 

@@ -29,7 +29,13 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-__all__ = ["STANDIN_PREFIX", "Replacement", "standin_shapes", "visual_geometry"]
+__all__ = [
+    "STANDIN_PREFIX",
+    "Replacement",
+    "replacement_summary",
+    "standin_shapes",
+    "visual_geometry",
+]
 
 #: Name prefix of the stand-in geometry objects.
 STANDIN_PREFIX = "standin:"
@@ -44,9 +50,29 @@ class Replacement:
     mesh: str
     reason: str
 
+    @property
+    def kind(self) -> str:
+        """The reason in two words: ``Git LFS pointer``, ``missing``, ``unreadable``, …"""
+        if "Git LFS pointer" in self.reason:
+            return "Git LFS pointer"
+        if "not found" in self.reason or "does not exist" in self.reason:
+            return "missing"
+        if "mesh loader" in self.reason:
+            return "unreadable"
+        return "unusable"
+
     def text(self) -> str:
         """One line: ``link 'l': <reason>``."""
         return f"link {self.link!r}: {self.reason}"
+
+
+def replacement_summary(replaced: tuple[Replacement, ...] | list[Replacement]) -> str:
+    """``"3 meshes replaced by stand-ins: missing: a.stl, b.stl; Git LFS pointer: c.dae"``."""
+    kinds: dict[str, list[str]] = {}
+    for r in replaced:
+        kinds.setdefault(r.kind, []).append(r.mesh.rsplit("/", 1)[-1])
+    parts = [f"{k}: {', '.join(dict.fromkeys(v))}" for k, v in kinds.items()]
+    return f"{len(replaced)} mesh(es) replaced by stand-ins: " + "; ".join(parts)
 
 
 def _rotation_z_to(d: np.ndarray) -> np.ndarray:

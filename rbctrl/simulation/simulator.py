@@ -169,6 +169,9 @@ def simulate(
     v_eps = finite_scalar(v_eps, "v_eps", low=0.0)
     t = np.arange(N + 1) * dt
     Qd, Vd, Ad = trajectory.sample(t)
+    if nq != nv:  # a reference at rest (Hold, JointStep) gives its zero velocity with nq
+        Vd, Ad = (np.zeros((N + 1, nv)) if np.shape(a) == (N + 1, nq) and not np.any(a) else a
+                  for a in (Vd, Ad))  # fmt: skip
     for arr, cols, name in ((Qd, nq, "q_d"), (Vd, nv, "qd_d"), (Ad, nv, "qdd_d")):
         if np.shape(arr) != (N + 1, cols) or not np.all(np.isfinite(arr)):
             raise InvalidInputError(

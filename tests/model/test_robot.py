@@ -276,7 +276,7 @@ def test_unseen_pendulum_matches_closed_form(tmp_path_factory, m, l, i, fv, fc, 
 
 
 def test_massless_moving_body_is_refused(tmp_path):
-    """A moving link without mass makes M singular: ModelError, not a silent model."""
+    """A moving link without mass makes M singular: ModelError naming link and joint."""
     text = PENDULUM.format(m=1.0, l=0.5, i=0.0, fv=0, fc=0)
     extra = (
         '<joint name="wrist" type="revolute"><parent link="bob"/><child link="ghost"/>'
@@ -285,5 +285,5 @@ def test_massless_moving_body_is_refused(tmp_path):
     )
     path = tmp_path / "ghost.urdf"
     path.write_text(text.replace("</robot>", extra))
-    with pytest.raises(ModelError, match="positive definite"):
+    with pytest.raises(ModelError, match="link 'ghost' moved by joint 'wrist' has no <inertial>"):
         Robot.from_urdf(path)

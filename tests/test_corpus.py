@@ -1,0 +1,78 @@
+"""The corpus of real arm URDFs (tests/corpus/MANIFEST.toml) through the CLI, end to end.
+
+Each entry expected to run goes through ``info`` → ``design`` (30 parameter × 10 state
+samples) → ``simulate --experiment step --quick`` → ``animate``; each refused entry exits 2
+with one line containing the manifest's ``refusal`` text. The step experiment only: the
+disturbance experiment's scaling to the arm is another change (issue 10, items 3–4).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import tomllib
+
+from rbctrl.cli import main
+
+CORPUS = Path(__file__).parent / "corpus"
+ENTRIES = tomllib.loads((CORPUS / "MANIFEST.toml").read_text())["entry"]
+QUICK = ["--samples", "30", "--states", "10"]
+
+
+def robot_options(entry: dict) -> list[str]:
+    """The CLI options that state an entry's package folders, tip and locks."""
+    opts = []
+    for folder in entry.get("package_dirs", []):
+        opts += ["--package-dir", str(CORPUS / folder)]
+    if "tip" in entry:
+        opts += ["--tip", entry["tip"]]
+    for joint in entry.get("lock", []):
+        opts += ["--lock", joint]
+    return opts
+
+
+def test_manifest_is_complete():
+    """Every entry names its source, licence, URDF and outcome, and its files exist."""
+    assert len(ENTRIES) >= 12 and len({e["vendor"] for e in ENTRIES}) >= 6
+    for e in ENTRIES:
+        assert (CORPUS / e["urdf"]).is_file(), e["name"]
+        assert all((CORPUS / f).is_file() for f in e["licence_files"]), e["name"]
+        assert len(e["commit"]) == 40 and e["repository"].count("/") == 1
+        assert e["expected"] in ("runs", "refused")
+        assert e["expected"] == "runs" or e.get("defect") and e.get("refusal"), e["name"]
+    features = {f for e in ENTRIES for f in e["features"]}
+    for needed in ("ros_layout", "zero_mass_base", "gripper_other_names", "branching",
+                   "missing_meshes"):  # fmt: skip
+        assert needed in features, needed
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("entry", ENTRIES, ids=[e["name"] for e in ENTRIES])
+def test_corpus_entry(entry, tmp_path, capsys):
+    """A runnable arm designs, simulates and animates; a refused one names its defect."""
+    urdf = str(CORPUS / entry["urdf"])
+    opts = robot_options(entry)
+    if entry["expected"] == "refused":
+        assert main(["info", urdf, *opts]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert err[-1].startswith("rbctrl: error: ") and entry["refusal"] in err[-1], err
+        assert not any("internal error" in line for line in err)
+        return
+    assert main(["info", urdf, *opts, "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info
+    design = tmp_path / "design.json"
+    assert main(["design", urdf, *opts, *QUICK, "--out", str(design)]) == 0
+    assert json.loads(design.read_text())["controller"]["K"]
+    out = tmp_path / "results"
+    assert (
+        main(["simulate", str(design), "--experiment", "step", "--quick", "--out", str(out)]) == 0
+    )
+    assert (out / "results.json").is_file()
+    html = tmp_path / "step.html"
+    assert main(["animate", str(out), "--experiment", "step", "--out", str(html)]) == 0
+    assert html.stat().st_size > 10_000
+    err = capsys.readouterr().err
+    assert "internal error" not in err
