@@ -152,8 +152,20 @@ def visual_geometry(
                 replaced.append(Replacement(link.get("name"), name, reasons[name]))
             else:
                 mesh.set("filename", str(resolved[name]))
-    geom = pin.buildGeomFromUrdfString(full, ET.tostring(root, encoding="unicode"),
-                                       pin.GeometryType.VISUAL)  # fmt: skip
+    try:
+        geom = pin.buildGeomFromUrdfString(full, ET.tostring(root, encoding="unicode"),
+                                           pin.GeometryType.VISUAL)  # fmt: skip
+    except Exception as exc:  # noqa: BLE001 - geometry never blocks: draw stand-ins only
+        first = (str(exc).strip().splitlines() or ["failed"])[0]
+        for link in root.findall("link"):
+            for visual in link.findall("visual"):
+                mesh = visual.find("geometry/mesh")
+                link.remove(visual)
+                if mesh is not None:
+                    why = f"mesh filename {mesh.get('filename')!r}: Pinocchio refused it ({first})"
+                    replaced.append(Replacement(link.get("name"), mesh.get("filename"), why))
+        geom = pin.buildGeomFromUrdfString(full, ET.tostring(root, encoding="unicode"),
+                                           pin.GeometryType.VISUAL)  # fmt: skip
     _add_standins(full, geom, root, {r.link for r in replaced})
     return geom, tuple(replaced)
 

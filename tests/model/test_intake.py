@@ -190,3 +190,21 @@ def test_standin_capsule_spans_joint_frames():
     assert np.allclose(placement.translation, p / 2)
     assert np.allclose(placement.rotation[:, 2], p / 0.5)
     assert isinstance(placement, pin.SE3)
+
+
+def test_corpus_xarm_gripper_locked_by_mimic_structure():
+    """The xArm gripper (drive_joint, *_knuckle_joint) is locked by its <mimic> coupling;
+    by name alone its knuckles stay moving and the tree branches."""
+    from pathlib import Path
+
+    from rbctrl.model.chain import reduce_to_chain
+    from rbctrl.urdf_safety.checks import validate_urdf
+
+    urdf = Path(__file__).parents[1] / "corpus/ufactory_xarm6_gripper/xarm/xarm6_with_gripper.urdf"
+    report = validate_urdf(urdf, defer=True)
+    coupled = {j.name for j in report.joints if j.mimic} | {j.mimic for j in report.joints}
+    full = pin.buildModelFromUrdf(str(urdf))
+    reduced, tip = reduce_to_chain(full, coupled=coupled - {None})
+    assert list(reduced.names)[1:] == [f"joint{i}" for i in range(1, 7)]
+    with pytest.raises(ModelError, match="branches"):
+        reduce_to_chain(full)
