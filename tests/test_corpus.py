@@ -76,3 +76,32 @@ def test_corpus_entry(entry, tmp_path, capsys):
     assert html.stat().st_size > 10_000
     err = capsys.readouterr().err
     assert "internal error" not in err
+
+
+NEW_USER = [e for e in ENTRIES if e["expected"] == "runs" and "tip" not in e]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("entry", NEW_USER, ids=[e["name"] for e in NEW_USER])
+def test_corpus_info_without_options(entry, capsys):
+    """A new user's first try, `rbctrl info URDF` with no option, loads every serial arm."""
+    assert main(["info", str(CORPUS / entry["urdf"]), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["nv"] >= 4 and info["total_mass"] > 0
+
+
+def test_branching_tree_lists_tips_and_robot_file_states_the_tip(tmp_path, capsys):
+    """Baxter without a tip is refused listing right_gripper; a robot file beside a copy
+    of the URDF (unchanged bytes) states the tip once, and `info` then loads the right arm."""
+    entry = next(e for e in ENTRIES if e["name"] == "rethink_baxter")
+    urdf = CORPUS / entry["urdf"]
+    assert main(["info", str(urdf)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "branches" in err and "--tip FRAME" in err and "right_gripper" in err
+    copy = tmp_path / urdf.name
+    copy.write_bytes(urdf.read_bytes())
+    (tmp_path / (urdf.stem + ".robot.toml")).write_text('tip = "right_gripper"\n')
+    assert main(["info", str(copy), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["tip"] == "right_gripper" and info["nv"] == 7
+    assert all(j["name"].startswith("right_") for j in info["joints"])

@@ -8,7 +8,8 @@ __all__ = ["robot_info", "robot_info_text"]
 
 
 def robot_info(robot) -> dict:
-    """Degrees of freedom, joints (limits, effort, friction) and link masses."""
+    """Degrees of freedom, joints (limits, effort, friction), link masses, the joints locked
+    and the meshes that cannot be used (drawn as stand-ins, :mod:`rbctrl.model.standins`)."""
     joints = []
     for j, name in enumerate(robot.joint_names, start=1):
         iq, iv = robot.model.idx_qs[j], robot.model.idx_vs[j]
@@ -35,6 +36,10 @@ def robot_info(robot) -> dict:
         "total_mass": float(sum(masses.values())),
         "joints": joints,
         "links": [{"name": k, "mass": v} for k, v in masses.items()],
+        "locked_joints": list(getattr(robot, "locked_joints", ())),
+        "unusable_meshes": [
+            {"filename": f, "reason": r} for f, r in getattr(robot, "missing_meshes", ())
+        ],
     }
 
 
@@ -60,4 +65,12 @@ def robot_info_text(robot) -> str:
         )
     lines += ["", f"{'link':<32}{'mass [kg]':>12}"]
     lines += [f"{lk['name']:<32}{lk['mass']:>12.5g}" for lk in info["links"]]
+    if info["locked_joints"]:
+        lines += ["", f"locked joints: {', '.join(info['locked_joints'])}"]
+    if info["unusable_meshes"]:
+        lines += [
+            "",
+            f"{len(info['unusable_meshes'])} mesh(es) unusable (links drawn as stand-ins):",
+        ]
+        lines += [f"  {m['reason']}" for m in info["unusable_meshes"]]
     return "\n".join(lines)

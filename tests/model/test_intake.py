@@ -208,3 +208,25 @@ def test_corpus_xarm_gripper_locked_by_mimic_structure():
     assert list(reduced.names)[1:] == [f"joint{i}" for i in range(1, 7)]
     with pytest.raises(ModelError, match="branches"):
         reduce_to_chain(full)
+
+
+def test_corpus_irb120_lfs_and_corrupt_meshes_become_standins(tmp_path):
+    """In a copy of the ABB IRB 120 whose link_2 mesh is an LFS pointer and link_3 mesh is
+    garbage, those two links get stand-ins (named as such) and the other meshes load."""
+    import shutil
+    from pathlib import Path
+
+    src = Path(__file__).parents[1] / "corpus" / "abb_irb120"
+    shutil.copytree(src, tmp_path / "abb_irb120")
+    visual = tmp_path / "abb_irb120/abb_irb120_support/meshes/irb120_3_58/visual"
+    (visual / "link_2.stl").write_text("version https://git-lfs.github.com/spec/v1\nsize 9\n")
+    (visual / "link_3.stl").write_bytes(b"\x00\x01 not a mesh " * 3)
+    urdf = tmp_path / "abb_irb120/abb_irb120_support/urdf/irb120_3_58.urdf"
+    robot = Robot.from_urdf(urdf)
+    with pytest.warns(RobotLoadWarning, match="Git LFS pointer: link_2.stl"):
+        geom = robot.visual_model
+    kinds = {r.link: r.kind for r in robot.replaced_meshes}
+    assert kinds == {"link_2": "Git LFS pointer", "link_3": "unreadable"}
+    names = [g.name for g in geom.geometryObjects]
+    assert sum(n.startswith("standin:") for n in names) >= 2
+    assert sum(not n.startswith("standin:") for n in names) == 5
