@@ -30,6 +30,7 @@ from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.chain import frame_index
 from rbctrl.model.inertials import LinkParameters
 from rbctrl.model.loader import RobotLoadWarning, load_urdf
+from rbctrl.model.mass_check import check_mass_matrix
 from rbctrl.model.perturb import perturbed_copy
 from rbctrl.model.robot_file import read_robot_file
 from rbctrl.model.standins import replacement_summary
@@ -142,7 +143,7 @@ class Robot:
         )
         robot.missing_meshes = src.missing_meshes
         robot.locked_joints = src.locked_joints
-        robot._check_mass_matrix()
+        check_mass_matrix(robot)
         return robot
 
     @classmethod
@@ -164,50 +165,6 @@ class Robot:
         kwargs.setdefault("package_dirs", src.package_dirs or None)
         kwargs.setdefault("name", src.name)
         return cls.from_urdf(src.urdf, **kwargs)
-
-    def _check_mass_matrix(self, samples: int = 8) -> None:
-        """M(q) must be positive definite: every moving joint must move some mass.
-
-        A zero diagonal entry :math:`M_{jj}(q) = 0` means nothing beyond joint j has
-        inertia about its axis; the refusal names the links it moves without an inertial.
-        """
-        rng = np.random.default_rng(0)
-        for k in range(samples):
-            q = self.neutral() if k == 0 else self.random_configuration(rng)
-            M = self.mass_matrix(q)
-            eig = np.linalg.eigvalsh(M)
-            if not np.all(np.isfinite(eig)) or eig[0] <= 1e-12 * max(1.0, eig[-1]):
-                raise ModelError(self._massless_message(M, eig[0]), value=float(eig[0]))
-
-    def _massless_message(self, M: np.ndarray, low: float) -> str:
-        model = self.model
-        bodies = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
-        massive = {lp.link for lp in self.links}
-        if not massive:
-            return (
-                f"no moving link has an <inertial> (every moving body has zero mass; links: "
-                f"{', '.join(bodies[:8])}{', ...' if len(bodies) > 8 else ''}): add "
-                "<inertial> elements to the URDF"
-            )
-        scale = max(1.0, float(np.max(np.abs(np.diag(M)))))
-        for j in range(model.njoints - 1, 0, -1):
-            v = model.idx_vs[j]
-            if M[v, v] > 1e-12 * scale:
-                continue
-            subtree = set(model.subtrees[j])
-            moved = [f.name for f in model.frames
-                     if f.type == pin.FrameType.BODY and f.parentJoint in subtree]  # fmt: skip
-            bare = [n for n in moved if n not in massive] or moved
-            name = model.names[j]
-            return (
-                f"link {bare[0]!r} moved by joint {name!r} has no <inertial> (nothing beyond "
-                f"{name!r} has mass or inertia about its axis, so M(q) is singular): add an "
-                f"<inertial> or lock {name!r}"
-            )
-        return (
-            f"mass matrix is not positive definite (min eigenvalue {low:.3g}): the moving "
-            "bodies' inertias are degenerate (e.g. point masses on joint axes)"
-        )
 
     # ------------------------------------------------------------------ description
     @property

@@ -44,28 +44,22 @@ from pathlib import Path
 import defusedxml
 import defusedxml.ElementTree as DET
 
-from rbctrl.errors import (
-    UnsafePathError,
-    UrdfFileError,
-    UrdfStructureError,
-    UrdfValueError,
-    UrdfXmlError,
-)
+from rbctrl.errors import UrdfFileError, UrdfStructureError, UrdfValueError, UrdfXmlError
 from rbctrl.urdf_safety.paths import (
     MAX_URDF_BYTES,
     infer_package_dirs,
-    mesh_problem,
     package_name,
     read_untrusted_file,
+    resolve_link_meshes,
     resolve_mesh_path,
 )
 from rbctrl.urdf_safety.report import JointInfo, LinkInfo, UrdfReport
-from rbctrl.urdf_safety.tree import check_joint_type, check_mimics, check_tree
+from rbctrl.urdf_safety.tree import check_joint_type, check_mimics, check_tree, welded_to_world
 from rbctrl.urdf_safety.values import (
     INERTIA_RTOL,
     check_axis,
-    check_inertia,
     dynamics_values,
+    inertia_verdict,
     limit_values,
     number_attr,
     require_nonneg,
@@ -160,7 +154,7 @@ def validate_urdf(
         if isinstance(package_dirs, (str, bytes, os.PathLike)):  # one dir, not its characters
             package_dirs = [package_dirs]
         dirs = tuple(_package_dir(p) for p in package_dirs)
-    welded = _welded_to_world(root_link, joints)
+    welded = welded_to_world(root_link, joints)
     warnings: list[str] = []
     links = tuple(
         _link(e, n, urdf_dir, dirs, defer, n in welded, warnings)
@@ -168,18 +162,6 @@ def validate_urdf(
     )
     digest = hashlib.sha256(data).hexdigest()
     return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, tuple(warnings))
-
-
-def _welded_to_world(root_link: str, joints: Sequence[JointInfo]) -> set[str]:
-    """The root link and every link reached from it through fixed joints only."""
-    welded, grew = {root_link}, True
-    while grew:
-        grew = False
-        for j in joints:
-            if j.type == "fixed" and j.parent in welded and j.child not in welded:
-                welded.add(j.child)
-                grew = True
-    return welded
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
@@ -289,44 +271,19 @@ def _link(
         )
         inertia_elem = _one(inertial, "inertia", iwhere, required=True)
         inertia = tuple(number_attr(inertia_elem, k, f"{iwhere} <inertia>") for k in _INERTIA_KEYS)
-        try:
-            check_inertia(iwhere, mass, inertia)
-        except UrdfValueError as exc:
-            if mass < 0 or not (welded or defer):
-                raise
-            if welded:
-                warnings.append(
-                    f"{exc}; accepted: link {name!r} is welded to the world, so its inertia "
-                    "plays no part in the dynamics"
-                )
-            else:
-                problem = str(exc)
+        problem, warning = inertia_verdict(iwhere, mass, inertia, welded=welded, defer=defer)
+        if warning:
+            warnings.append(warning)
     for tag in ("visual", "collision"):
         for shape in elem.findall(tag):
             _geometry(shape, f"{where} <{tag}>")
     for mat in elem.iter("material"):
         _material(mat, where)
-    files: dict[Path, None] = {}
-    missing: dict[str, str] = {}
-    for mesh in _mesh_elems(elem):
-        filename = mesh.get("filename")
-        try:
-            found = resolve_mesh_path(filename, urdf_dir, dirs)
-        except UnsafePathError:
-            raise
-        except UrdfFileError as exc:
-            if not defer:
-                raise
-            missing[filename] = str(exc)
-            continue
-        why = mesh_problem(found) if defer else None
-        if why is None:
-            files[found] = None
-        else:
-            missing[filename] = f"mesh filename {filename!r}: {str(found)!r} {why}"
+    names = [m.get("filename") for m in _mesh_elems(elem)]
+    files, missing = resolve_link_meshes(names, urdf_dir, dirs, defer)
     return LinkInfo(
         name, mass, com, rpy, inertia, bool(elem.findall("visual")),
-        bool(elem.findall("collision")), tuple(files), tuple(missing.items()), problem,
+        bool(elem.findall("collision")), files, missing, problem,
     )  # fmt: skip
 
 

@@ -44,6 +44,7 @@ __all__ = [
     "mesh_problem",
     "package_name",
     "read_untrusted_file",
+    "resolve_link_meshes",
     "resolve_mesh_path",
 ]
 
@@ -161,6 +162,33 @@ def mesh_problem(path: Path) -> str | None:
     if head.startswith(LFS_POINTER_PREFIX):
         return "is a Git LFS pointer file, not the mesh (fetch it with 'git lfs pull')"
     return None
+
+
+def resolve_link_meshes(
+    filenames: Sequence[str], urdf_dir: Path, dirs: Sequence[Path], defer: bool
+) -> tuple[tuple[Path, ...], tuple[tuple[str, str], ...]]:
+    """The confined real paths of a link's meshes (no duplicates, in order), and, with
+    ``defer``, ``(filename, reason)`` of those that are missing or unusable
+    (:func:`mesh_problem`) instead of raising. Unsafe paths raise either way.
+    """
+    files: dict[Path, None] = {}
+    missing: dict[str, str] = {}
+    for filename in filenames:
+        try:
+            found = resolve_mesh_path(filename, urdf_dir, dirs)
+        except UnsafePathError:
+            raise
+        except UrdfFileError as exc:
+            if not defer:
+                raise
+            missing[filename] = str(exc)
+            continue
+        why = mesh_problem(found) if defer else None
+        if why is None:
+            files[found] = None
+        else:
+            missing[filename] = f"mesh filename {filename!r}: {str(found)!r} {why}"
+    return tuple(files), tuple(missing.items())
 
 
 def infer_package_dirs(urdf_dir: Path, package_names: Iterable[str]) -> tuple[Path, ...]:

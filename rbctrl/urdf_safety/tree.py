@@ -16,7 +16,13 @@ from collections.abc import Iterable, Sequence
 from rbctrl.errors import UrdfJointTypeError, UrdfStructureError
 from rbctrl.urdf_safety.report import JointInfo
 
-__all__ = ["ALLOWED_JOINT_TYPES", "check_joint_type", "check_mimics", "check_tree"]
+__all__ = [
+    "ALLOWED_JOINT_TYPES",
+    "check_joint_type",
+    "check_mimics",
+    "check_tree",
+    "welded_to_world",
+]
 
 #: Joint types rbctrl models; floating and planar bases are out of scope.
 ALLOWED_JOINT_TYPES = ("revolute", "prismatic", "continuous", "fixed")
@@ -107,3 +113,15 @@ def check_tree(links: Sequence[str], edges: Sequence[tuple[str, str, str]]) -> s
             value=cycle,
         )
     return roots[0]
+
+
+def welded_to_world(root_link: str, joints: Sequence[JointInfo]) -> set[str]:
+    """The root link and every link reached from it through fixed joints only."""
+    welded, grew = {root_link}, True
+    while grew:
+        grew = False
+        for j in joints:
+            if j.type == "fixed" and j.parent in welded and j.child not in welded:
+                welded.add(j.child)
+                grew = True
+    return welded

@@ -36,6 +36,7 @@ __all__ = [
     "check_axis",
     "check_inertia",
     "dynamics_values",
+    "inertia_verdict",
     "limit_values",
     "number_attr",
     "parse_number",
@@ -179,3 +180,28 @@ def check_inertia(where: str, mass: float, six: tuple) -> None:
             element=where,
             value=six,
         )
+
+
+def inertia_verdict(
+    where: str, mass: float, six: tuple, *, welded: bool, defer: bool
+) -> tuple[str | None, str | None]:
+    """:func:`check_inertia`, except where the inertia need not enter the dynamics.
+
+    Returns ``(problem, warning)``: both None when the inertia passes. A link ``welded`` to
+    the world (never part of the dynamics) gets a ``warning``; with ``defer`` a failing link
+    gets a ``problem`` for the loader to judge on its composite body. A negative mass, and
+    any failure otherwise, raises.
+    """
+    try:
+        check_inertia(where, mass, six)
+    except UrdfValueError as exc:
+        if mass < 0 or not (welded or defer):
+            raise
+        if welded:
+            link = where.split(" <", 1)[0]
+            return None, (
+                f"{exc}; accepted: {link} is welded to the world, so its inertia plays no part "
+                "in the dynamics"
+            )
+        return str(exc), None
+    return None, None

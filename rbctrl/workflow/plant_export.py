@@ -138,7 +138,7 @@ def export_plants(
     from rbctrl.urdf_safety.paths import read_untrusted_file
 
     out = Path(out_dir)
-    report = validate_urdf(robot.urdf_path, package_dirs=robot.package_dirs or None)
+    report = validate_urdf(robot.urdf_path, package_dirs=robot.package_dirs or None, defer=True)
     model = parse_urdf_model(read_untrusted_file(robot.urdf_path))
     plants = [(f"plant_{i:03d}.urdf", v) for i, v in enumerate(plant_values(robot, spec, n, seed))]
     if worst is not None:
