@@ -41,6 +41,7 @@ import hashlib
 import os
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import defusedxml
@@ -59,15 +60,16 @@ from rbctrl.urdf_safety.paths import (
     infer_package_dirs,
     package_name,
     read_untrusted_file,
+    resolve_link_meshes,
     resolve_mesh_path,
 )
 from rbctrl.urdf_safety.report import JointInfo, LinkInfo, UrdfReport
-from rbctrl.urdf_safety.tree import check_joint_type, check_mimics, check_tree
+from rbctrl.urdf_safety.tree import check_joint_type, check_mimics, check_tree, welded_to_world
 from rbctrl.urdf_safety.values import (
     INERTIA_RTOL,
     check_axis,
-    check_inertia,
     dynamics_values,
+    inertia_verdict,
     limit_values,
     number_attr,
     require_nonneg,
@@ -96,7 +98,10 @@ _SHAPES = {"box": (), "cylinder": ("radius", "length"), "sphere": ("radius",), "
 
 
 def validate_urdf(
-    path: str | os.PathLike[str], package_dirs: Sequence[str | os.PathLike[str]] | None = None
+    path: str | os.PathLike[str],
+    package_dirs: Sequence[str | os.PathLike[str]] | None = None,
+    *,
+    defer: bool = False,
 ) -> UrdfReport:
     """Validate an untrusted URDF and describe it; raise on the first defect.
 
@@ -108,6 +113,17 @@ def validate_urdf(
             the nearest enclosing folder named ``NAME`` (see
             :func:`rbctrl.urdf_safety.paths.infer_package_dirs`). ``ROS_PACKAGE_PATH`` is
             never read.
+        defer: record, instead of raising, the defects that need not matter for the
+            dynamics: a mesh that is missing, not a regular file, empty or a Git LFS
+            pointer (:attr:`LinkInfo.missing_meshes`), and an inertia that fails the
+            physical checks on a link that may end up locked into a composite body
+            (:attr:`LinkInfo.inertia_problem`; the loader checks the composite). Unsafe
+            paths, malformed numbers and negative masses are refused either way.
+
+    Links welded to the world (the root and links attached to it by fixed joints only)
+    never enter the dynamics: an inertia of theirs that fails the checks (typically a
+    fixed base with mass 0 and a non-zero inertia) is accepted and named in
+    :attr:`UrdfReport.warnings`.
 
     Returns:
         A :class:`UrdfReport`; pass ``report.package_dirs`` on to Pinocchio explicitly.
@@ -151,11 +167,22 @@ def validate_urdf(
         if isinstance(package_dirs, (str, bytes, os.PathLike)):  # one dir, not its characters
             package_dirs = [package_dirs]
         dirs = tuple(_package_dir(p) for p in package_dirs)
-    links = tuple(_link(e, n, urdf_dir, dirs) for e, n in zip(link_elems, link_names))
+    welded = welded_to_world(root_link, joints)
+    warnings: list[str] = []
+    links = tuple(
+        _link(e, n, urdf_dir, dirs, defer, n in welded, warnings)
+        for e, n in zip(link_elems, link_names)
+    )
     digest = hashlib.sha256(data).hexdigest()
-    meshes = read_meshes([m.get("filename") for e in link_elems for m in _mesh_elems(e)],
-                         urdf_dir, dirs)  # fmt: skip
-    return UrdfReport(urdf_path, robot, root_link, joints, links, dirs, digest, meshes)
+    skip = {f for link in links for f, _ in link.missing_meshes}
+    names = [m.get("filename") for e in link_elems for m in _mesh_elems(e)]
+    meshes, refused = read_meshes([f for f in names if f not in skip], urdf_dir, dirs, defer=defer)
+    if refused:  # geometry never blocks the dynamics: these links get stand-ins
+        own = {e.get("name"): {m.get("filename") for m in _mesh_elems(e)} for e in link_elems}
+        links = [_with_refused(link, refused, own.get(link.name, set())) for link in links]
+    return UrdfReport(
+        urdf_path, robot, root_link, joints, links, dirs, digest, tuple(warnings), meshes
+    )
 
 
 def _parse_xml(data: bytes, where: str) -> ET.Element:
@@ -245,9 +272,17 @@ def _joint(elem: ET.Element, kind: str, parent: str, child: str) -> JointInfo:
     )  # fmt: skip
 
 
-def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> LinkInfo:
+def _link(
+    elem: ET.Element,
+    name: str,
+    urdf_dir: Path,
+    dirs: Sequence[Path],
+    defer: bool,
+    welded: bool,
+    warnings: list[str],
+) -> LinkInfo:
     where = f"link '{name}'"
-    mass = com = rpy = inertia = None
+    mass = com = rpy = inertia = problem = None
     inertial = _one(elem, "inertial", where)
     if inertial is not None:
         iwhere = f"{where} <inertial>"
@@ -257,17 +292,19 @@ def _link(elem: ET.Element, name: str, urdf_dir: Path, dirs: Sequence[Path]) -> 
         )
         inertia_elem = _one(inertial, "inertia", iwhere, required=True)
         inertia = tuple(number_attr(inertia_elem, k, f"{iwhere} <inertia>") for k in _INERTIA_KEYS)
-        check_inertia(iwhere, mass, inertia)
+        problem, warning = inertia_verdict(iwhere, mass, inertia, welded=welded, defer=defer)
+        if warning:
+            warnings.append(warning)
     for tag in ("visual", "collision"):
         for shape in elem.findall(tag):
             _geometry(shape, f"{where} <{tag}>")
     for mat in elem.iter("material"):
         _material(mat, where)
-    files = tuple(dict.fromkeys(resolve_mesh_path(m.get("filename"), urdf_dir, dirs)
-                                for m in _mesh_elems(elem)))  # fmt: skip
+    names = [m.get("filename") for m in _mesh_elems(elem)]
+    files, missing = resolve_link_meshes(names, urdf_dir, dirs, defer)
     return LinkInfo(
         name, mass, com, rpy, inertia, bool(elem.findall("visual")),
-        bool(elem.findall("collision")), files,
+        bool(elem.findall("collision")), files, missing, problem,
     )  # fmt: skip
 
 
@@ -295,6 +332,14 @@ def _geometry(shape: ET.Element, where: str) -> None:
 def _material(mat: ET.Element, where: str) -> None:
     for color in mat.findall("color"):
         vector_attr(color, "rgba", f"{where} <material '{mat.get('name')}'>", n=4)
+
+
+def _with_refused(link, refused: dict[str, str], names: set[str]):
+    """``link`` with its meshes that failed the content checks moved to ``missing_meshes``."""
+    mine = [(f, r) for f, r in refused.items() if f in names]
+    if not mine:
+        return link
+    return replace(link, missing_meshes=tuple(link.missing_meshes) + tuple(mine))
 
 
 def _mesh_elems(link: ET.Element) -> list[ET.Element]:

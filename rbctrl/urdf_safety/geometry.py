@@ -88,6 +88,10 @@ def build_visual_model(full: pin.Model, raw: bytes, report: UrdfReport) -> pin.G
                 for shape in link.findall(tag):
                     for tex in shape.findall("material/texture"):
                         shape.find("material").remove(tex)
+                    mesh = shape.find("geometry/mesh")
+                    if mesh is not None and mesh.get("filename") not in report.meshes:
+                        link.remove(shape)  # not checked (missing or refused): not drawn
+                        continue
                     for mesh in shape.findall("geometry/mesh"):
                         checked = report.meshes[mesh.get("filename")]
                         key = str(checked.path)

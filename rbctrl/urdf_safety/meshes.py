@@ -115,36 +115,51 @@ def check_mesh(path: Path, data: bytes, roots: Sequence[Path]) -> CheckedMesh:
 
 
 def read_meshes(
-    filenames: Sequence[str], urdf_dir: Path, dirs: Sequence[Path]
-) -> dict[str, CheckedMesh]:
+    filenames: Sequence[str], urdf_dir: Path, dirs: Sequence[Path], *, defer: bool = False
+) -> tuple[dict[str, CheckedMesh], dict[str, str]]:
     """Each ``<mesh filename>`` → its :class:`CheckedMesh`, every file read once.
 
     Args:
         filenames: the ``filename`` attributes, as written. urdf_dir: the URDF's folder.
         dirs: package dirs (as for :func:`rbctrl.urdf_safety.paths.resolve_mesh_path`).
+        defer: record a mesh whose content fails the checks (an unsupported format, a
+            reference outside the package, over the size caps) instead of raising: the
+            dynamics do not need it, and the animation draws a stand-in for its link.
+
+    Returns:
+        (checked meshes, refused mesh filename → the one-line reason).
 
     Raises:
-        UrdfFileError: a file or the total over the size caps; see also :func:`check_mesh`.
+        UrdfFileError: (``defer=False``) a file or the total over the size caps; see also
+            :func:`check_mesh`.
     """
-    found, total, by_path = {}, 0, {}
+    found, refused, total, by_path = {}, {}, 0, {}
     for filename in dict.fromkeys(filenames):
-        real = resolve_mesh_path(filename, urdf_dir, dirs)
-        if real not in by_path:
-            data = read_untrusted_file(real, MAX_MESH_BYTES, what=f"mesh {filename!r}")
-            total += len(data)
-            if total > MAX_MESH_TOTAL_BYTES:
-                raise UrdfFileError(
-                    f"meshes up to {filename!r} total {total} bytes, over the limit of "
-                    f"{MAX_MESH_TOTAL_BYTES} bytes",
-                    element=filename,
-                    value=total,
-                )
-            roots = [Path(os.path.realpath(urdf_dir))] + [
-                d / real.relative_to(d).parts[0] for d in dirs if d in real.parents
-            ]
-            by_path[real] = check_mesh(real, data, roots)
-        found[filename] = by_path[real]
-    return found
+        try:
+            real = resolve_mesh_path(filename, urdf_dir, dirs)
+            if real not in by_path:
+                data = read_untrusted_file(real, MAX_MESH_BYTES, what=f"mesh {filename!r}")
+                if total + len(data) > MAX_MESH_TOTAL_BYTES:
+                    raise UrdfFileError(
+                        f"meshes up to {filename!r} total {total + len(data)} bytes, over the "
+                        f"limit of {MAX_MESH_TOTAL_BYTES} bytes",
+                        element=filename,
+                        value=total + len(data),
+                    )
+                roots = [Path(os.path.realpath(urdf_dir))] + [
+                    d / real.relative_to(d).parts[0] for d in dirs if d in real.parents
+                ]
+                by_path[real] = check_mesh(real, data, roots)
+                total += len(data)
+            found[filename] = by_path[real]
+        except (UrdfFileError, UnsafePathError) as exc:
+            # a path out of the package stays a refusal of the whole URDF
+            escapes = isinstance(exc, UnsafePathError) and not isinstance(exc, UnsupportedMeshError)
+            if not defer or escapes:
+                raise
+            why = "refused" if isinstance(exc, UnsupportedMeshError) else "unreadable"
+            refused[filename] = f"mesh filename {filename!r} {why}: {str(exc).splitlines()[0]}"
+    return found, refused
 
 
 def _bad(path: Path, why: str) -> UrdfFileError:

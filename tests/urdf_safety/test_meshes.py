@@ -110,12 +110,18 @@ def _payloads(page: str) -> list[bytes]:
     return found
 
 
-def _export(pkg: Path, mesh: str, content: str | bytes) -> str:
-    """Write ``meshes/<mesh>``, load the robot through rbctrl and return its animation page."""
+def _write(pkg: Path, mesh: str, content: str | bytes) -> Path:
+    """Write ``meshes/<mesh>`` and a URDF naming it; returns the URDF path."""
     path = pkg / "meshes" / mesh
     path.write_bytes(content if isinstance(content, bytes) else content.encode())
     urdf = pkg / "urdf" / "robo.urdf"
     urdf.write_text(URDF.format(filename=f"package://robo/meshes/{mesh}"))
+    return urdf
+
+
+def _export(pkg: Path, mesh: str, content: str | bytes) -> str:
+    """Write ``meshes/<mesh>``, load the robot through rbctrl and return its animation page."""
+    urdf = _write(pkg, mesh, content)
     robot = Robot.from_urdf(urdf, package_dirs=[pkg.parent])
     track = Track("a", np.zeros((2, robot.model.nq)), [0.0, 1.0])
     return render_html(robot.model, robot.visual_model, [track], allowed_roots=robot.mesh_files)
@@ -134,14 +140,29 @@ HOSTILE = {  # mesh file name -> content naming a decoy outside the package
 
 @pytest.mark.parametrize("mesh", sorted(HOSTILE))
 def test_references_outside_the_package_are_refused(tmp_path, mesh):
-    """A glTF buffer, DAE reference or scene format naming a decoy is refused in one line."""
+    """A glTF buffer, DAE reference or scene format naming a decoy is refused by the mesh
+    check in one line naming the file."""
     token = secrets.token_hex(16)
     pkg, outside = _package(tmp_path, token)
     content = HOSTILE[mesh].replace("{outside}", str(outside))
     with pytest.raises(UnsupportedMeshError) as info:
-        _export(pkg, mesh, content)
+        validate_urdf(_write(pkg, mesh, content), [pkg.parent])
     assert mesh in str(info.value) and "\n" not in str(info.value)
     assert isinstance(info.value, UnsafePathError)
+
+
+@pytest.mark.parametrize("mesh", sorted(HOSTILE))
+def test_a_refused_mesh_becomes_a_stand_in_and_the_decoy_stays_out(tmp_path, mesh):
+    """Loading the robot for its dynamics draws a stand-in for the refused mesh, names it with
+    the one-line reason, and the decoy's bytes never reach the export."""
+    token = secrets.token_hex(16)
+    pkg, outside = _package(tmp_path, token)
+    content = HOSTILE[mesh].replace("{outside}", str(outside))
+    page = _export(pkg, mesh, content)
+    assert not any(token.encode() in blob for blob in _payloads(page))
+    robot = Robot.from_urdf(pkg / "urdf" / "robo.urdf", package_dirs=[pkg.parent])
+    (rep,) = [r for r in robot.replaced_meshes if mesh in r.mesh]
+    assert mesh in rep.reason and "\n" not in rep.reason
 
 
 def test_obj_material_library_is_dropped_and_never_read(tmp_path):
@@ -196,11 +217,15 @@ def test_mesh_swapped_after_validation_is_not_drawn(tmp_path):
 
 
 def test_mesh_size_cap_is_one_line(tmp_path, monkeypatch):
-    """A mesh over the size cap is refused naming the file, before any loader reads it."""
+    """A mesh over the size cap is refused naming the file, before any loader reads it; the
+    robot still loads for its dynamics, with a stand-in for that mesh and the same reason."""
     pkg, _ = _package(tmp_path, "x")
     monkeypatch.setattr(meshes, "MAX_MESH_BYTES", 100)
+    urdf = _write(pkg, "big.stl", b"\0" * 80 + struct.pack("<I", 2) + b"\0" * 100)
     with pytest.raises(UrdfFileError, match=r"mesh 'package://robo/meshes/big.stl'.*exceeds"):
-        _export(pkg, "big.stl", b"\0" * 80 + struct.pack("<I", 2) + b"\0" * 100)
+        validate_urdf(urdf, [pkg.parent])
+    robot = Robot.from_urdf(urdf, package_dirs=[pkg.parent])
+    assert [r for r in robot.replaced_meshes if "exceeds" in r.reason]
 
 
 @pytest.mark.parametrize("urdf", ["ur_description/urdf/ur5_robot.urdf",
