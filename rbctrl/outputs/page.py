@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import html
 import json
+import re
 from pathlib import Path
 
 import meshcat
 
 from rbctrl.errors import ExportError
 
-__all__ = ["replay_page", "viewer_script"]
+__all__ = ["legend_html", "replay_page", "viewer_script"]
 
 _CSP = (
     "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
@@ -38,15 +39,35 @@ def viewer_script() -> str:
     return js
 
 
-def replay_page(title: str, scene_json: str, blob_mark: str) -> str:
+_COLOUR = re.compile(r"^#[0-9a-fA-F]{6}$")
+
+
+def legend_html(entries) -> str:
+    """The legend box: one swatch (CSS colour ``#rrggbb`` at its opacity) and label per
+    entry; empty when there are no entries."""
+    items = []
+    for label, colour, opacity in entries:
+        if not _COLOUR.match(str(colour)):
+            raise ExportError(f"legend colour must be #rrggbb, got {colour!r}", value=colour)
+        op = min(max(float(opacity), 0.15), 1.0)
+        items.append(
+            f'<li><span class="sw" style="background:{colour};opacity:{op:.2f}"></span>'
+            f"{html.escape(str(label))}</li>"
+        )
+    return f'<ul id="rbctrl-legend">{"".join(items)}</ul>' if items else ""
+
+
+def replay_page(title: str, scene_json: str, blob_mark: str, legend=()) -> str:
     """The page for a scene already encoded as JSON (with ``</`` escaped).
 
     Args:
         title: Page title (HTML-escaped here).
         scene_json: ``{"commands": [...], "blobs": {...}}`` as JSON text.
         blob_mark: Prefix of the strings that reference a shared blob by digest.
+        legend: (label, ``#rrggbb``, opacity) per colour drawn, shown under the title.
     """
     return _PAGE.format(
+        legend=legend_html(legend),
         title=html.escape(title),
         csp=_CSP,
         viewer=viewer_script(),
@@ -67,6 +88,12 @@ body {{ margin: 0; font-family: sans-serif; }}
 #meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
 #rbctrl-title {{ position: fixed; left: 8px; top: 6px; color: #333; font-size: 14px;
   pointer-events: none; }}
+#rbctrl-legend {{ position: fixed; left: 8px; top: 28px; margin: 0; padding: 4px 8px;
+  list-style: none; background: rgba(255, 255, 255, 0.85); border-radius: 4px;
+  font-size: 13px; color: #222; pointer-events: none; }}
+#rbctrl-legend li {{ margin: 2px 0; }}
+#rbctrl-legend .sw {{ display: inline-block; width: 14px; height: 10px; margin-right: 6px;
+  border: 1px solid #555; vertical-align: middle; }}
 #rbctrl-errors {{ position: fixed; left: 8px; bottom: 6px; color: #b00; display: none;
   background: #fff; white-space: pre-wrap; }}
 </style>
@@ -92,6 +119,7 @@ document.addEventListener("securitypolicyviolation", function (ev) {{
 <body>
 <div id="meshcat-pane"></div>
 <div id="rbctrl-title">{title}</div>
+{legend}
 <pre id="rbctrl-errors"></pre>
 <script>
 {viewer}

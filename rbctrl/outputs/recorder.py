@@ -165,8 +165,9 @@ class RecorderWindow:
         """Return the shared blobs: digest -> (JavaScript array type or ``"text"``, bytes)."""
         return dict(self._blobs)
 
-    def to_html(self, title: str = "rbctrl animation") -> str:
-        """Return one standalone HTML page that shows the recorded scene offline."""
+    def to_html(self, title: str = "rbctrl animation", legend=()) -> str:
+        """Return one standalone HTML page that shows the recorded scene offline
+        (``legend``: (label, CSS colour, opacity) entries, see :func:`replay_page`)."""
         scene = {
             "commands": [base64.b64encode(c).decode("ascii") for c in self.commands()],
             "blobs": {
@@ -175,7 +176,7 @@ class RecorderWindow:
             },
         }
         scene_json = json.dumps(scene, separators=(",", ":")).replace("</", "<\\/")
-        return replay_page(title, scene_json, _BLOB_MARK)
+        return replay_page(title, scene_json, _BLOB_MARK, legend=legend)
 
     # The rest of meshcat's window interface, for a Visualizer bound to this window.
     def get_scene(self) -> str:

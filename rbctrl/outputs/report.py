@@ -1,8 +1,10 @@
 """The offline HTML report of a demo run: one page, figures embedded, no network.
 
-The page holds what was done, the paper's values beside ours, K, γ, the certificate, the
-paper's claims as measured ratios, every figure (PNG as base64 data URIs) and the
-animation in an ``<iframe>`` of ``animation.html`` beside it.
+The page holds a summary card, what was done, the paper's values beside ours, K, γ, the
+certificate, the paper's claims as measured ratios, every figure (PNG as base64 data URIs)
+and the animation in an ``<iframe>`` of ``animation.html``. Numbers share one format
+(:func:`fmt_num`: four significant digits, engineering notation outside
+[10⁻³, 10⁴); :class:`Pct`: fractions as percent) and never wrap inside a token.
 """
 
 from __future__ import annotations
@@ -10,25 +12,104 @@ from __future__ import annotations
 import base64
 import html
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from rbctrl.core.io import write_atomic
 
-__all__ = ["Section", "matrix_html", "render_report", "table_html", "write_report"]
+__all__ = [
+    "Pct",
+    "Section",
+    "Verdict",
+    "fmt_num",
+    "fmt_pct",
+    "heatmap_html",
+    "matrix_html",
+    "render_report",
+    "summary_card",
+    "table_html",
+    "write_report",
+]
 
 _STYLE = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;
-margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
+margin:2em auto;padding:0 1em;color:#222;line-height:1.45;overflow-wrap:break-word}
 h1{font-size:1.7em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.8em}
+.tw{max-width:100%;overflow-x:auto}
 table{border-collapse:collapse;margin:.6em 0}td,th{border:1px solid #ccc;padding:.25em .6em;
 text-align:right;font-variant-numeric:tabular-nums}th{background:#f3f3f3}
 td.l,th.l{text-align:left}pre{background:#f7f7f7;padding:.8em;overflow-x:auto}
-.ok{color:#0a0;font-weight:600}.bad{color:#c00;font-weight:600}
+.num,td{white-space:nowrap}.num{font-variant-numeric:tabular-nums}
+td.w{white-space:normal;text-align:left}
+.ok{color:#0a0;font-weight:600}.bad{color:#c00;font-weight:600}.mixed{color:#b70;font-weight:600}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}
-figcaption{font-size:.9em;color:#555}iframe{width:100%;height:560px;border:1px solid #ccc}
+figcaption{font-size:.95em;color:#333;max-width:60em}
+iframe{width:100%;height:560px;border:1px solid #ccc}
+.card{border:1px solid #bbb;border-radius:6px;padding:.6em 1.2em;background:#fafbfd}
+.card dl{display:grid;grid-template-columns:max-content 1fr;gap:.25em 1.2em;margin:.4em 0}
+.card dt{font-weight:600;color:#444}.card dd{margin:0}
+table.hm td{min-width:3.6em;font-size:.85em;padding:.2em .35em}
+details{margin:.4em 0 1em}summary{cursor:pointer;color:#245}
+.hms{display:flex;flex-wrap:wrap;gap:0 2em}
 """
+
+_SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def fmt_num(value, digits: int = 4) -> str:
+    """A number as text: ``digits`` significant digits; engineering notation
+    (:math:`m × 10^{3k}`, 1 ≤ |m| < 1000) outside :math:`10^{-3} ≤ |x| < 10^{4}`;
+    a true minus sign; "—" for NaN/None."""
+    if value is None:
+        return "—"
+    x = float(value)
+    if np.isnan(x):
+        return "—"
+    if np.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    if x == 0.0:
+        return "0"
+    if 1e-3 <= abs(x) < 1e4:
+        text = f"{x:.{digits}g}"
+        if "e" in text:  # e.g. 1e+03 from rounding: print it in full
+            text = f"{x:.0f}"
+    else:
+        exp = int(np.floor(np.log10(abs(x)) / 3) * 3)
+        mant = x / 10.0**exp
+        if round(abs(mant), digits - len(str(int(abs(mant))))) >= 1000:
+            mant, exp = mant / 1000, exp + 3
+        text = f"{mant:.{digits}g}×10{str(exp).translate(_SUP)}"
+    return text.replace("-", "−", 1) if text.startswith("-") else text
+
+
+def fmt_pct(fraction, digits: int = 3) -> str:
+    """A fraction in [0, 1] as a percentage, e.g. 0.995 → "99.5 %"."""
+    if fraction is None or not np.isfinite(float(fraction)):
+        return "—"
+    return f"{fmt_num(100 * float(fraction), digits)} %"
+
+
+@dataclass(frozen=True)
+class Pct:
+    """A table cell holding a fraction, printed as a percentage."""
+
+    value: float
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """A table cell holding a claim's verdict: "holds", "mixed" or "fails" (coloured)."""
+
+    text: str
+
+
+_VERDICT_CLASS = {"holds": "ok", "mixed": "mixed", "fails": "bad"}
+
+
+def _num(text: str) -> str:
+    return f'<span class="num">{html.escape(text)}</span>'
 
 
 class Section:
@@ -53,18 +134,24 @@ class Section:
         self.parts.append(f"<pre>{html.escape(text)}</pre>")
         return self
 
-    def figure(self, png: str | Path, caption: str) -> Section:
-        """Embed a PNG file as a data URI."""
+    def figure(self, png: str | Path, caption: str, note: str = "") -> Section:
+        """Embed a PNG file as a data URI; ``note`` (what it shows) follows the caption."""
         data = base64.b64encode(Path(png).read_bytes()).decode("ascii")
+        tail = f" {html.escape(note)}" if note else ""
         self.parts.append(
             f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{data}">'
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>"
+            f"<figcaption><b>{html.escape(caption)}.</b>{tail}</figcaption></figure>"
         )
         return self
 
     def table(self, header: Sequence[str], rows: Sequence[Sequence]) -> Section:
-        """Append a table; floats are printed with 6 significant digits."""
+        """Append a table (cells as :func:`table_html`)."""
         self.parts.append(table_html(header, rows))
+        return self
+
+    def details(self, summary: str, block: str) -> Section:
+        """Append trusted HTML folded in a ``<details>`` element."""
+        self.parts.append(f"<details><summary>{html.escape(summary)}</summary>{block}</details>")
         return self
 
     def html(self) -> str:
@@ -72,16 +159,27 @@ class Section:
         return f"<h2>{html.escape(self.title)}</h2>\n" + "\n".join(self.parts)
 
 
-def _cell(value, digits: int = 6) -> str:
+def _cell(value, digits: int = 4) -> str:
     if isinstance(value, (bool, np.bool_)):
         return '<span class="ok">yes</span>' if value else '<span class="bad">no</span>'
-    if isinstance(value, (float, np.floating)):
-        return "—" if not np.isfinite(value) else f"{float(value):.{digits}g}"
+    if isinstance(value, Verdict):
+        cls = _VERDICT_CLASS.get(value.text, "")
+        return f'<span class="{cls}">{html.escape(value.text)}</span>'
+    if isinstance(value, Pct):
+        return _num(fmt_pct(value.value))
+    if isinstance(value, (int, np.integer)):
+        return _num(str(int(value)))
+    if isinstance(value, (float, np.floating)) or value is None:
+        return _num(fmt_num(value, digits))
     return html.escape(str(value))
 
 
-def table_html(header: Sequence[str], rows: Sequence[Sequence], *, digits: int = 6) -> str:
-    """An HTML table; the first column is left-aligned, floats get ``digits`` digits."""
+def table_html(header: Sequence[str], rows: Sequence[Sequence], *, digits: int = 4) -> str:
+    """An HTML table in a horizontally scrolling box; the first column is left-aligned.
+
+    Cells: float → :func:`fmt_num`, :class:`Pct` → :func:`fmt_pct`, bool → yes/no, str →
+    escaped text. Numbers never wrap.
+    """
     head = "".join(
         f'<th class="{"l" if i == 0 else ""}">{html.escape(h)}</th>' for i, h in enumerate(header)
     )
@@ -93,14 +191,68 @@ def table_html(header: Sequence[str], rows: Sequence[Sequence], *, digits: int =
         + "</tr>"
         for r in rows
     )
-    return f"<table><tr>{head}</tr>{body}</table>"
+    return f'<div class="tw"><table><tr>{head}</tr>{body}</table></div>'
 
 
-def matrix_html(M, digits: int = 4) -> str:
-    """A matrix as a small HTML table."""
+def matrix_html(M, digits: int = 4, *, rows=None, cols=None) -> str:
+    """A matrix as a small HTML table, with optional row and column labels."""
     M = np.atleast_2d(np.asarray(M, dtype=float))
-    rows = "".join("<tr>" + "".join(f"<td>{x:.{digits}g}</td>" for x in row) + "</tr>" for row in M)
-    return f"<table>{rows}</table>"
+    head = ""
+    if cols is not None:
+        head = "<tr>" + ("<th></th>" if rows is not None else "")
+        head += "".join(f"<th>{html.escape(str(c))}</th>" for c in cols) + "</tr>"
+    body = ""
+    for i, row in enumerate(M):
+        label = f'<th class="l">{html.escape(str(rows[i]))}</th>' if rows is not None else ""
+        body += "<tr>" + label + "".join(f"<td>{_num(fmt_num(x, digits))}</td>" for x in row)
+        body += "</tr>"
+    return f'<div class="tw"><table>{head}{body}</table></div>'
+
+
+def _colour(t: float, diverging: bool) -> tuple[str, str]:
+    """Background and text colour of a heat-map cell, ``t`` in [0, 1] ([−1, 1] diverging)."""
+    if diverging:  # blue (−) – white – red (+)
+        a = min(abs(t), 1.0)
+        rgb = (1 - 0.75 * a, 1 - 0.6 * a, 1.0) if t < 0 else (1.0, 1 - 0.65 * a, 1 - 0.75 * a)
+    else:  # white → dark teal
+        a = min(max(t, 0.0), 1.0)
+        rgb = (1 - 0.9 * a, 1 - 0.55 * a, 1 - 0.5 * a)
+        a = a * 1.1
+    bg = "#" + "".join(f"{int(round(255 * c)):02x}" for c in rgb)
+    return bg, ("#fff" if a > 0.7 else "#111")
+
+
+def heatmap_html(M, *, rows, cols, title: str = "", digits: int = 3) -> str:
+    """A matrix drawn as an annotated heat map (an HTML table with shaded cells).
+
+    Colour: :math:`M_{ij} / \\max|M|` on a blue–white–red scale when M has both signs,
+    else :math:`(M_{ij} - \\min M)/(\\max M - \\min M)` on a white–teal scale; each cell
+    carries its value with ``digits`` significant digits.
+    """
+    M = np.atleast_2d(np.asarray(M, dtype=float))
+    finite = M[np.isfinite(M)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+    diverging = lo < 0 < hi
+    scale = max(abs(lo), abs(hi)) if diverging else (hi - lo)
+    cap = f"<caption>{html.escape(title)}</caption>" if title else ""
+    head = "<tr><th></th>" + "".join(f"<th>{html.escape(str(c))}</th>" for c in cols) + "</tr>"
+    body = ""
+    for i, row in enumerate(M):
+        body += f'<tr><th class="l">{html.escape(str(rows[i]))}</th>'
+        for x in row:
+            t = (x / scale if diverging else (x - lo) / scale) if scale > 0 else 0.0
+            bg, fg = _colour(float(t) if np.isfinite(x) else 0.0, diverging)
+            body += f'<td style="background:{bg};color:{fg}">{_num(fmt_num(x, digits))}</td>'
+        body += "</tr>"
+    return f'<div class="tw"><table class="hm">{cap}{head}{body}</table></div>'
+
+
+def summary_card(items: Mapping[str, str]) -> str:
+    """The summary at the top of the page: a card of label → text pairs."""
+    rows = "".join(
+        f"<dt>{html.escape(k)}</dt><dd>{html.escape(str(v))}</dd>" for k, v in items.items()
+    )
+    return f'<section class="card" id="summary"><dl>{rows}</dl></section>'
 
 
 def render_report(
@@ -113,6 +265,7 @@ def render_report(
     """The whole page as a string (no external resource is referenced)."""
     parts = [
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>",
         f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head><body>",
         f"<h1>{html.escape(title)}</h1>",
         # Script errors land in #rbctrl-errors, where the browser tests read them.
@@ -121,7 +274,7 @@ def render_report(
         "</script>",
     ]
     if summary:
-        parts.append(table_html(["summary", ""], list(summary.items())))
+        parts.append(summary_card(summary))
     parts += [s.html() for s in sections]
     if animation:
         src = html.escape(animation)
