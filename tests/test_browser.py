@@ -48,6 +48,80 @@ def test_animation_page_renders_without_errors(tmp_path):
     assert np.count_nonzero(changed) > 300
 
 
+# Appended to a copy of an animation page: projects the first robot's lowest point and the
+# grid point under it with the viewer's camera, after the first frame is drawn.
+_PROBE = """<script>(function () {
+  var v = window.rbctrlViewer, grid = v.scene_tree.find(["Grid"]).object;
+  v.render();  // the orbit controls aim the camera on the first render
+  v.scene.updateMatrixWorld(true);
+  var V = v.camera.position.constructor, low = null;
+  v.scene.getObjectByName("hinf").traverse(function (o) {
+    if (!o.geometry) return;
+    o.geometry.computeBoundingBox();
+    var b = o.geometry.boundingBox;
+    [b.min.x, b.max.x].forEach(function (x) { [b.min.y, b.max.y].forEach(function (y) {
+      [b.min.z, b.max.z].forEach(function (z) {
+        var p = new V(x, y, z).applyMatrix4(o.matrixWorld);
+        if (low === null || p.z < low.z) low = p;
+      }); }); });
+  });
+  var g = new V().setFromMatrixPosition(grid.matrixWorld);
+  var under = new V(low.x, low.y, g.z);
+  v.camera.updateMatrixWorld(true);
+  var a = low.clone().project(v.camera), b = under.clone().project(v.camera);
+  var c = new V().setFromMatrixPosition(v.camera.matrixWorld);
+  document.body.dataset.probe = [low.z, g.z, a.y, b.y, c.z].join(",");
+})();</script>"""
+
+
+def test_animation_robot_stands_above_its_grid(tmp_path):
+    """The lowest point of the robot lies above the grid in the world and on the screen."""
+    require_chromium()
+    page = _rr_animation(tmp_path / "animation.html")
+    probed = tmp_path / "probed.html"
+    probed.write_text(page.read_text().replace("</body>", _PROBE + "</body>"))
+    run = run_page(probed, tmp_path)
+    assert run.page_errors == []
+    found = re.search(r'data-probe="([^"]+)"', run.dom)
+    assert found, "the probe did not run"
+    low_z, grid_z, low_screen, grid_screen = (float(x) for x in found.group(1).split(",")[:4])
+    assert low_z > grid_z  # the grid is under the whole robot (world z, gravity −z)
+    assert low_screen > grid_screen  # ... and drawn below it (NDC y grows upwards)
+
+
+def _layout(run) -> dict:
+    body = re.search(r"<body([^>]*)>", run.dom).group(1)
+    return {k: int(v) for k, v in re.findall(r'data-([a-z-]+)="(\d+)"', body)}
+
+
+@pytest.fixture(scope="module")
+def panda_demo(tmp_path_factory):
+    """Folder written by ``rbctrl demo --robot panda --quick`` (a 7-joint arm)."""
+    from rbctrl.cli import main
+
+    out = tmp_path_factory.mktemp("panda") / "out"
+    assert main(["demo", "--robot", "panda", "--quick", "--out", str(out)]) == 0
+    return out
+
+
+@pytest.mark.parametrize("which", ["rr", "panda"])
+def test_report_fits_1400_px_with_every_figure(which, request, tmp_path):
+    """At 1400 px the report has no horizontal overflow, no script error, every figure decoded."""
+    require_chromium()
+    out = (
+        request.getfixturevalue("quick_demo")[0]
+        if which == "rr"
+        else request.getfixturevalue("panda_demo")
+    )
+    run = run_page(out / "report.html", tmp_path, window_size=(1400, 1000), budget_ms=3000)
+    assert run.page_errors == [] and run.console_errors == []
+    lay = _layout(run)
+    assert lay["scroll-width"] <= lay["viewport-width"] == 1400
+    assert lay["images"] == 5 and lay["images-loaded"] == lay["images"]
+    html = (out / "report.html").read_text()
+    assert "PoleRegion(" not in html and "Weights(" not in html and "rms_error" not in html
+
+
 def test_demo_report_and_animation_render(quick_demo, tmp_path):
     """The demo's report.html and animation.html load in Chromium without script errors."""
     require_chromium()

@@ -192,10 +192,8 @@ def _camera(vis, points: np.ndarray, down: np.ndarray) -> np.ndarray:
     shift[:3, 3] = -centre
     for node in ("robots", "reference", "/Axes"):
         vis[node].set_transform(shift)
-    # world (x, y, z) -> meshcat's rotated camera frame (x, z, -y)
-    vis["/Cameras/default/rotated/<object>"].set_property(
-        "position", [float(view[0]), float(view[2]), float(-view[1])]
-    )
+    # meshcat's "rotated" node does not turn the camera's position: it is in world axes (measured)
+    vis["/Cameras/default/rotated/<object>"].set_property("position", [float(v) for v in view])
     return shift
 
 

@@ -282,6 +282,15 @@ def render_report(
             f"<h2>Animation</h2><p>Open <a href='{src}'>{src}</a> on its own for full "
             f"screen.</p><iframe src='{src}' title='animation'></iframe>"
         )
+    # Layout facts for the browser tests: scroll width [px] and figures decoded.
+    parts.append(
+        "<script>window.addEventListener('load', () => { const b = document.body;"
+        " const imgs = [...document.images];"
+        " b.dataset.scrollWidth = document.documentElement.scrollWidth;"
+        " b.dataset.viewportWidth = window.innerWidth; b.dataset.images = imgs.length;"
+        " b.dataset.imagesLoaded = imgs.filter(i => i.complete && i.naturalWidth > 0).length;"
+        " });</script>"
+    )
     parts.append("</body></html>")
     return "\n".join(parts)
 

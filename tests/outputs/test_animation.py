@@ -349,3 +349,31 @@ _DAE = """<?xml version="1.0" encoding="utf-8"?>
   <scene><instance_visual_scene url="#s"/></scene>
 </COLLADA>
 """
+
+
+def test_ground_lies_under_every_point_across_gravity():
+    """The grid's normal opposes gravity and every point lies above its plane."""
+    from rbctrl.outputs.animation import _ground
+
+    rng = np.random.default_rng(0)
+    pts = rng.normal(size=(50, 3))
+    for down in (np.array([0.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0])):
+        T = _ground(pts, down)
+        normal = T[:3, 2] / np.linalg.norm(T[:3, 2])
+        assert np.allclose(normal, -down)
+        assert np.all((pts - T[:3, 3]) @ normal > 0)
+
+
+def test_legend_lists_only_the_colours_drawn():
+    """The legend has one entry per colour drawn, Monte Carlo ghosts named by controller."""
+    from rbctrl.outputs.animation import _title, legend_entries
+
+    t, q = np.array([0.0, 1.0]), np.zeros((2, 2))
+    tracks = [
+        Track("hinf-plant0", q, t, color=(0.15, 0.35, 0.8)),
+        Track("hinf-plant1", q, t, color=(0.15, 0.35, 0.8)),
+        Track("pd-plant0", q, t, color=(0.85, 0.3, 0.1)),
+    ]
+    labels = [e[0] for e in legend_entries(tracks)]
+    assert labels == ["H∞ (rbctrl) (sampled plants)", "PD (sampled plants)"]
+    assert _title("rr: step (H∞ blue, PD orange, paper green)", None) == "rr: step"
