@@ -48,45 +48,58 @@ def test_animation_page_renders_without_errors(tmp_path):
     assert np.count_nonzero(changed) > 300
 
 
-# Appended to a copy of an animation page: projects the first robot's lowest point and the
-# grid point under it with the viewer's camera, after the first frame is drawn.
+# Appended to a copy of an animation page: the world height of the first robot's lowest
+# point and of the grid, after the first frame is drawn.
 _PROBE = """<script>(function () {
   var v = window.rbctrlViewer, grid = v.scene_tree.find(["Grid"]).object;
-  v.render();  // the orbit controls aim the camera on the first render
   v.scene.updateMatrixWorld(true);
-  var V = v.camera.position.constructor, low = null;
+  var V = v.camera.position.constructor, low = Infinity;
   v.scene.getObjectByName("hinf").traverse(function (o) {
     if (!o.geometry) return;
     o.geometry.computeBoundingBox();
     var b = o.geometry.boundingBox;
     [b.min.x, b.max.x].forEach(function (x) { [b.min.y, b.max.y].forEach(function (y) {
       [b.min.z, b.max.z].forEach(function (z) {
-        var p = new V(x, y, z).applyMatrix4(o.matrixWorld);
-        if (low === null || p.z < low.z) low = p;
+        low = Math.min(low, new V(x, y, z).applyMatrix4(o.matrixWorld).z);
       }); }); });
   });
   var g = new V().setFromMatrixPosition(grid.matrixWorld);
-  var under = new V(low.x, low.y, g.z);
-  v.camera.updateMatrixWorld(true);
-  var a = low.clone().project(v.camera), b = under.clone().project(v.camera);
-  var c = new V().setFromMatrixPosition(v.camera.matrixWorld);
-  document.body.dataset.probe = [low.z, g.z, a.y, b.y, c.z].join(",");
+  document.body.dataset.probe = [low, g.z].join(",");
 })();</script>"""
+_HIDE_GRID = (
+    '<script>window.rbctrlViewer.scene_tree.find(["Grid"]).object.visible = false;</script>'
+)
 
 
 def test_animation_robot_stands_above_its_grid(tmp_path):
-    """The lowest point of the robot lies above the grid in the world and on the screen."""
+    """The robot's lowest point lies above the grid, and on screen the grid shows below it."""
     require_chromium()
     page = _rr_animation(tmp_path / "animation.html")
+    text = page.read_text()
     probed = tmp_path / "probed.html"
-    probed.write_text(page.read_text().replace("</body>", _PROBE + "</body>"))
+    probed.write_text(text.replace("</body>", _PROBE + "</body>"))
     run = run_page(probed, tmp_path)
     assert run.page_errors == []
     found = re.search(r'data-probe="([^"]+)"', run.dom)
     assert found, "the probe did not run"
-    low_z, grid_z, low_screen, grid_screen = (float(x) for x in found.group(1).split(",")[:4])
-    assert low_z > grid_z  # the grid is under the whole robot (world z, gravity −z)
-    assert low_screen > grid_screen  # ... and drawn below it (NDC y grows upwards)
+    low_z, grid_z = (float(x) for x in found.group(1).split(","))
+    assert low_z > grid_z  # world frame, gravity along −z
+    # Pixels: robot = full scene vs invisible robots; grid = full scene vs hidden grid.
+    img = run.pixels()
+    ghost = run_page(_rr_animation(tmp_path / "ghost.html", opacity=1e-6), tmp_path).pixels()
+    nogrid_page = tmp_path / "nogrid.html"
+    nogrid_page.write_text(text.replace("</body>", _HIDE_GRID + "</body>"))
+    nogrid = run_page(nogrid_page, tmp_path).pixels()
+    robot = np.abs(img - ghost).max(axis=2) > 0.1
+    grid = np.abs(img - nogrid).max(axis=2) > 0.05
+    rows, cols = np.nonzero(robot)
+    assert rows.size > 300 and np.count_nonzero(grid) > 300
+    base_cols = cols[rows >= np.percentile(rows, 95)]  # the robot's bottom on screen
+    below = grid[rows.max() + 1 :, base_cols.min() : base_cols.max() + 1]
+    assert np.count_nonzero(below) > 0  # grid lines drawn under the robot's lowest pixel
+    # Seen from above, the floor's far lines crowd towards its horizon, above the robot.
+    density = np.convolve(grid.sum(axis=1), np.ones(15) / 15, mode="same")
+    assert int(np.argmax(density)) < rows.max()
 
 
 def _layout(run) -> dict:

@@ -192,8 +192,9 @@ def _camera(vis, points: np.ndarray, down: np.ndarray) -> np.ndarray:
     shift[:3, 3] = -centre
     for node in ("robots", "reference", "/Axes"):
         vis[node].set_transform(shift)
-    # meshcat's "rotated" node does not turn the camera's position: it is in world axes (measured)
-    vis["/Cameras/default/rotated/<object>"].set_property("position", [float(v) for v in view])
+    # world (x, y, z) -> meshcat's y-up "rotated" camera frame (x, z, -y)
+    position = [float(view[0]), float(view[2]), float(-view[1])]
+    vis["/Cameras/default/rotated/<object>"].set_property("position", position)
     return shift
 
 
