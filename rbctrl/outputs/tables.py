@@ -10,10 +10,12 @@ __all__ = ["bounds_table"]
 
 _PAPER = {"eta": TABLE2, "lambda": TABLE3, "phi": TABLE4}
 _TITLE = {
-    "eta": "Table 2: eta = M^-1 M_hat",
-    "lambda": "Table 3: lambda = M^-1 (h - h_hat) [rad/s^2]",
-    "phi": "Table 4: phi = M^-1 [1/(kg m^2)]",
+    "eta": "Table 2: η = M⁻¹ M̂ [–]",
+    "lambda": "Table 3: λ = M⁻¹ (h − ĥ) [rad/s²]",
+    "phi": "Table 4: φ = M⁻¹ [1/(kg·m²)]",
 }
+#: The paper's Table 3 is a torque, not an acceleration.
+_PAPER_UNIT = {"eta": "–", "lambda": "N·m", "phi": "1/(kg·m²)"}
 
 
 def bounds_table(key: str, bounds: dict, *, with_paper: bool = False) -> str:
@@ -29,7 +31,10 @@ def bounds_table(key: str, bounds: dict, *, with_paper: bool = False) -> str:
     head = f"{'entry':<10}{'min (ours)':>14}{'max (ours)':>14}"
     if paper is not None:
         head += f"{'min (paper)':>14}{'max (paper)':>14}"
-    lines = [_TITLE[key], head, "-" * len(head)]
+    title = _TITLE[key]
+    if paper is not None and key == "lambda":
+        title += f"; the paper's columns are a torque [{_PAPER_UNIT[key]}]"
+    lines = [title, head, "-" * len(head)]
     for idx in np.ndindex(lo.shape):
         name = key[:3] + "".join(str(i + 1) for i in idx)
         row = f"{name:<10}{lo[idx]:>14.6g}{hi[idx]:>14.6g}"

@@ -32,8 +32,8 @@ def test_text_is_escaped_and_figures_embedded(tmp_path):
 def test_matrix_and_write(tmp_path):
     """A matrix renders every entry, and the page is written atomically to disk."""
     html = matrix_html(np.array([[1.5, -2.0], [3.25, 4.0]]))
-    for v in ("1.5", "-2", "3.25", "4"):
-        assert f"<td>{v}</td>" in html
+    for v in ("1.5", "−2", "3.25", "4"):  # a true minus sign
+        assert f'<td><span class="num">{v}</span></td>' in html
     path = write_report(tmp_path / "r.html", "Title", [Section("S").table(["a", "b"], [[1, 2.0]])])
     assert path.read_text().startswith("<!DOCTYPE html>")
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]

@@ -19,7 +19,8 @@ def test_quick_demo_writes_everything(quick_demo):
     assert len(list((out / "figures").glob("*.png"))) == 5
     report = (out / "report.html").read_text()
     assert not re.search(r"""(src|href)=["']https?://""", report)
-    assert "Tables 2-4" in report and "certified" in report
+    assert "Tables 2–4" in report and "certified" in report
+    assert "PoleRegion(" not in report and "Weights(" not in report and "rms_error" not in report
     assert report.count("data:image/png;base64,") == 5
 
 
