@@ -27,11 +27,11 @@ from rbctrl.workflow.runner import run_animate, run_simulate
 __all__ = ["run_demo"]
 
 DEPARTURES = [
-    "Polytope: the paper's two vertices (Eqs. 37-38, element-wise max and min) contain "
-    "none of the sampled models; rbctrl's default is a box over the entries of (eta, phi) "
+    "Polytope: the paper's two vertices (Eqs. 37–38, element-wise max and min) contain "
+    "none of the sampled models; rbctrl's default is a box over the entries of (η, φ) "
     "that vary, which contains them (coverage above).",
-    "LMI: Eq. (35) with C = I, D = 0 has no finite optimum (gamma -> 0 only as |K| -> inf); "
-    "rbctrl adds a control penalty z = [x; rho u] and Chilali-Gahinet pole regions.",
+    "LMI: Eq. (35) with C = I, D = 0 has no finite optimum (γ → 0 only as ‖K‖ → ∞); "
+    "rbctrl adds a control penalty z = [x; ρu] and Chilali–Gahinet pole regions.",
 ]
 
 
@@ -50,11 +50,11 @@ def tables_departure(bounds: dict) -> str:
     lam_paper = np.max(np.abs([TABLE3["min"], TABLE3["max"]]))
     orders = np.log10(lam / lam_paper)
     return (
-        f"Tables 2-3: with Eq. (15) read literally (xi standard normal) eta spreads "
+        f"Tables 2–3: with Eq. (15) read literally (ξ standard normal) η spreads "
         f"{np.median(eta[_spread(TABLE2) > 0]):.2g}x as wide as Table 2 (median over entries) "
-        f"and max|lambda| = max|M^-1 (h - h_hat)| is {orders:.2g} orders of magnitude above "
-        f"Table 3's; the 'paper reading' columns (sigma as a bound; gravity-only torque "
-        f"without M^-1) reproduce them."
+        f"and max|λ| = max|M⁻¹ (h − ĥ)| is {orders:.2g} orders of magnitude above "
+        f"Table 3's; the 'paper reading' columns (σ as a bound; gravity-only torque "
+        f"without M⁻¹) reproduce them."
     )
 
 
