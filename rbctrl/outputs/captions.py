@@ -193,6 +193,8 @@ def caption_monte_carlo(mc, step=None, coulomb=None, gravity=None) -> str:
     r = step.runs["hinf"]
     hold = np.abs(r.tau[-1] - gravity(r.q[-1]))
     fc = np.asarray(coulomb, float)
+    if not np.any(fc > 0):
+        return text + " The model has no Coulomb friction (F_c = 0), so no joint sticks."
     ratio = hold / np.where(fc > 0, fc, np.nan)
     speed = np.max(np.abs(r.v[-1]))
     if np.all(np.isfinite(ratio)) and np.all(np.abs(ratio - 1) < 0.1):
@@ -207,5 +209,6 @@ def caption_monte_carlo(mc, step=None, coulomb=None, gravity=None) -> str:
         )
     return text + (
         f" At the end of the nominal H∞ step |τ − g(θ)| / F_c = "
-        f"{', '.join(fmt_num(x, 3) for x in ratio)}: friction does not hold the joints there."
+        f"{', '.join(fmt_num(x, 3) for x in ratio)} (joints with F_c > 0): not every joint "
+        f"rests at the friction limit, so friction alone does not explain the offset."
     )
