@@ -53,3 +53,17 @@ def test_certificate_sentences_from_fields():
     samp = {"kind": "sampled", "gamma": 5.3, "n_samples": 1000, "n_within": 1000,
             "beta": 1e-6, "epsilon": 0.0138}  # fmt: skip
     assert "P(violation) ≤ 1.38 %" in _certificate_text(samp)
+
+
+def test_optional_design_blocks_flatten_to_rows():
+    """Nested worst-case / sampled-data blocks become labelled rows; certificates as a dict
+    or a list both give one sentence each."""
+    from rbctrl.workflow.demo_report import _certificates
+    from rbctrl.workflow.demo_sections import _flat_rows
+
+    rows = _flat_rows({"gamma": 5.0, "plant": {"dt_s": 0.001, "stable": True}, "k": [1, 2]})
+    assert rows == [["gamma", 5.0], ["plant · control period [s]", 0.001],
+                    ["plant · stable", True], ["k", "[1, 2]"]]  # fmt: skip
+    as_dict = _certificates({"certificates": {"polytope": {"gamma": 1.0}, "note": "text"}})
+    assert [c["kind"] for c in as_dict] == ["polytope", "note"]
+    assert _certificates({}) == []
