@@ -174,9 +174,10 @@ def caption_monte_carlo(mc, step=None, coulomb=None, gravity=None) -> str:
     :math:`F_{c,i}`: static (or kinetic) friction absorbs the controller's corrective
     torque, so the joint holds wherever :math:`|τ_i − g_i| ≤ F_{c,i}`.
     """
-    size = np.max(np.abs(mc.q_ref[-1] - mc.q_ref[0])) or 1.0
     parts = []
     for key, q in mc.q.items():
+        # the step's size from where the plants start (θᵈ jumps at t = 0, so not q_ref[0])
+        size = float(np.max(np.abs(mc.q_ref[-1] - q[:, 0, :]))) or 1.0
         off = np.max(np.abs(q[:, -1, :] - mc.q_ref[-1]))
         parts.append(
             f"{controller_name(key)} ends up to {fmt_num(off, 3)} rad "

@@ -11,9 +11,9 @@ from rbctrl.outputs.captions import caption_monte_carlo, metric_label
 
 def _mc(final):
     t = np.linspace(0.0, 2.0, 5)
-    q_ref = np.tile([0.1, 0.2], (5, 1))
-    q_ref[0] = 0.0
+    q_ref = np.tile([0.1, 0.2], (5, 1))  # the target from t = 0 on, as in a step
     q = np.tile(q_ref, (2, 1, 1))
+    q[:, 0, :] = 0.0  # the plants start at rest at θ₀ = 0
     q[:, -1, :] = final
     return SimpleNamespace(t=t, q={"hinf": q}, q_ref=q_ref, settings={"spread": 0.01})
 
