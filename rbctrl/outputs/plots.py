@@ -52,8 +52,13 @@ def _style(name: str) -> dict:
     return {"color": COLORS.get(name), "label": NAMES.get(name, name)}
 
 
+def _panel_height(n: int) -> float:
+    """Height of one joint's panel [in]: lower for many joints, so 7 panels stay on a screen."""
+    return 1.9 if n <= 3 else 1.35
+
+
 def _joint_panels(n: int, title: str):
-    fig = Figure(figsize=(7.2, 1.9 * n + 0.8))
+    fig = Figure(figsize=(7.2, _panel_height(n) * n + 0.8))
     axes = [fig.add_subplot(n, 1, i + 1) for i in range(n)]
     axes[0].set_title(title)
     axes[-1].set_xlabel("time [s]")
@@ -101,7 +106,7 @@ def _split_torque(exp, title: str, path):
     top = peaks.max(axis=0)
     small = [k for k, p in zip(runs, peaks) if np.any(p < top / 10)]
     cols = 2 if small and len(small) < len(runs) else 1
-    fig = Figure(figsize=(7.2 if cols == 1 else 11.0, 1.9 * n + 0.8))
+    fig = Figure(figsize=(7.2 if cols == 1 else 11.0, _panel_height(n) * n + 0.8))
     for i in range(n):
         ax = fig.add_subplot(n, cols, cols * i + 1)
         for name, r in runs.items():
@@ -187,7 +192,7 @@ def plot_monte_carlo(mc, path) -> Path:
     """Joint positions of every sampled plant per controller (Fig. 7)."""
     names = list(mc.q)
     n = mc.q_ref.shape[1]
-    fig = Figure(figsize=(4.4 * len(names), 1.8 * n + 0.8))
+    fig = Figure(figsize=(4.4 * len(names), _panel_height(n) * n + 0.8))
     for col, name in enumerate(names):
         for i in range(n):
             ax = fig.add_subplot(n, len(names), i * len(names) + col + 1)
