@@ -58,8 +58,11 @@ def _panel_height(n: int) -> float:
 
 
 def _joint_panels(n: int, title: str):
-    fig = Figure(figsize=(7.2, _panel_height(n) * n + 0.8))
-    axes = [fig.add_subplot(n, 1, i + 1) for i in range(n)]
+    fig = Figure(figsize=(7.2, _panel_height(n) * n + 0.8), layout="constrained")
+    axes = [fig.add_subplot(n, 1, 1)]
+    axes += [fig.add_subplot(n, 1, i + 1, sharex=axes[0]) for i in range(1, n)]
+    for ax in axes[:-1]:
+        ax.tick_params(labelbottom=False)
     axes[0].set_title(title)
     axes[-1].set_xlabel("time [s]")
     return fig, axes
@@ -106,7 +109,9 @@ def _split_torque(exp, title: str, path):
     top = peaks.max(axis=0)
     small = [k for k, p in zip(runs, peaks) if np.any(p < top / 10)]
     cols = 2 if small and len(small) < len(runs) else 1
-    fig = Figure(figsize=(7.2 if cols == 1 else 11.0, _panel_height(n) * n + 0.8))
+    fig = Figure(
+        figsize=(7.2 if cols == 1 else 11.0, _panel_height(n) * n + 0.8), layout="constrained"
+    )
     for i in range(n):
         ax = fig.add_subplot(n, cols, cols * i + 1)
         for name, r in runs.items():
@@ -192,7 +197,7 @@ def plot_monte_carlo(mc, path) -> Path:
     """Joint positions of every sampled plant per controller (Fig. 7)."""
     names = list(mc.q)
     n = mc.q_ref.shape[1]
-    fig = Figure(figsize=(4.4 * len(names), _panel_height(n) * n + 0.8))
+    fig = Figure(figsize=(4.4 * len(names), _panel_height(n) * n + 0.8), layout="constrained")
     for col, name in enumerate(names):
         for i in range(n):
             ax = fig.add_subplot(n, len(names), i * len(names) + col + 1)
