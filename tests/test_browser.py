@@ -48,6 +48,93 @@ def test_animation_page_renders_without_errors(tmp_path):
     assert np.count_nonzero(changed) > 300
 
 
+# Appended to a copy of an animation page: the world height of the first robot's lowest
+# point and of the grid, after the first frame is drawn.
+_PROBE = """<script>(function () {
+  var v = window.rbctrlViewer, grid = v.scene_tree.find(["Grid"]).object;
+  v.scene.updateMatrixWorld(true);
+  var V = v.camera.position.constructor, low = Infinity;
+  v.scene.getObjectByName("hinf").traverse(function (o) {
+    if (!o.geometry) return;
+    o.geometry.computeBoundingBox();
+    var b = o.geometry.boundingBox;
+    [b.min.x, b.max.x].forEach(function (x) { [b.min.y, b.max.y].forEach(function (y) {
+      [b.min.z, b.max.z].forEach(function (z) {
+        low = Math.min(low, new V(x, y, z).applyMatrix4(o.matrixWorld).z);
+      }); }); });
+  });
+  var g = new V().setFromMatrixPosition(grid.matrixWorld);
+  document.body.dataset.probe = [low, g.z].join(",");
+})();</script>"""
+_HIDE_GRID = (
+    '<script>window.rbctrlViewer.scene_tree.find(["Grid"]).object.visible = false;</script>'
+)
+
+
+def test_animation_robot_stands_above_its_grid(tmp_path):
+    """The robot's lowest point lies above the grid, and on screen the grid shows below it."""
+    require_chromium()
+    page = _rr_animation(tmp_path / "animation.html")
+    text = page.read_text()
+    probed = tmp_path / "probed.html"
+    probed.write_text(text.replace("</body>", _PROBE + "</body>"))
+    run = run_page(probed, tmp_path)
+    assert run.page_errors == []
+    found = re.search(r'data-probe="([^"]+)"', run.dom)
+    assert found, "the probe did not run"
+    low_z, grid_z = (float(x) for x in found.group(1).split(","))
+    assert low_z > grid_z  # world frame, gravity along −z
+    # Pixels: robot = full scene vs invisible robots; grid = full scene vs hidden grid.
+    img = run.pixels()
+    ghost = run_page(_rr_animation(tmp_path / "ghost.html", opacity=1e-6), tmp_path).pixels()
+    nogrid_page = tmp_path / "nogrid.html"
+    nogrid_page.write_text(text.replace("</body>", _HIDE_GRID + "</body>"))
+    nogrid = run_page(nogrid_page, tmp_path).pixels()
+    robot = np.abs(img - ghost).max(axis=2) > 0.1
+    grid = np.abs(img - nogrid).max(axis=2) > 0.05
+    rows, cols = np.nonzero(robot)
+    assert rows.size > 300 and np.count_nonzero(grid) > 300
+    base_cols = cols[rows >= np.percentile(rows, 95)]  # the robot's bottom on screen
+    below = grid[rows.max() + 1 :, base_cols.min() : base_cols.max() + 1]
+    assert np.count_nonzero(below) > 0  # grid lines drawn under the robot's lowest pixel
+    # Seen from above, the floor's far lines crowd towards its horizon, above the robot.
+    density = np.convolve(grid.sum(axis=1), np.ones(15) / 15, mode="same")
+    assert int(np.argmax(density)) < rows.max()
+
+
+def _layout(run) -> dict:
+    body = re.search(r"<body([^>]*)>", run.dom).group(1)
+    return {k: int(v) for k, v in re.findall(r'data-([a-z-]+)="(\d+)"', body)}
+
+
+@pytest.fixture(scope="module")
+def panda_demo(tmp_path_factory):
+    """Folder written by ``rbctrl demo --robot panda --quick`` (a 7-joint arm)."""
+    from rbctrl.cli import main
+
+    out = tmp_path_factory.mktemp("panda") / "out"
+    assert main(["demo", "--robot", "panda", "--quick", "--out", str(out)]) == 0
+    return out
+
+
+@pytest.mark.parametrize("which", ["rr", "panda"])
+def test_report_fits_1400_px_with_every_figure(which, request, tmp_path):
+    """At 1400 px the report has no horizontal overflow, no script error, every figure decoded."""
+    require_chromium()
+    out = (
+        request.getfixturevalue("quick_demo")[0]
+        if which == "rr"
+        else request.getfixturevalue("panda_demo")
+    )
+    run = run_page(out / "report.html", tmp_path, window_size=(1400, 1000), budget_ms=3000)
+    assert run.page_errors == [] and run.console_errors == []
+    lay = _layout(run)
+    assert lay["scroll-width"] <= lay["viewport-width"] == 1400
+    assert lay["images"] == 5 and lay["images-loaded"] == lay["images"]
+    html = (out / "report.html").read_text()
+    assert "PoleRegion(" not in html and "Weights(" not in html and "rms_error" not in html
+
+
 def test_demo_report_and_animation_render(quick_demo, tmp_path):
     """The demo's report.html and animation.html load in Chromium without script errors."""
     require_chromium()

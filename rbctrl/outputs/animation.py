@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import meshcat.geometry as mg
@@ -36,10 +36,11 @@ from meshcat.animation import Animation
 
 from rbctrl.core.io import write_atomic
 from rbctrl.errors import ExportError, InvalidInputError
+from rbctrl.outputs.framing import _camera, _down, _ground, _separate, _title, legend_entries
 from rbctrl.outputs.recorder import RecorderWindow, host_free_ids
 from rbctrl.outputs.visuals import Shape, robot_shapes, shape_material
 
-__all__ = ["ExportInfo", "Track", "export_animation", "render_html"]
+__all__ = ["ExportInfo", "Track", "export_animation", "legend_entries", "render_html"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,16 +144,6 @@ def _placements(
     return out
 
 
-def _camera(vis, points: np.ndarray) -> None:
-    """Aim meshcat's default camera (three.js frame: y up) at the scene from the world -y
-    side, a little above and to the right: planar arms moving in the x-z plane face it."""
-    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
-    radius = max(float(np.max(np.linalg.norm(points - centre, axis=1))), 0.2)
-    distance = 2.2 * radius + float(np.linalg.norm(centre))
-    direction = np.array([0.35, 0.45, 1.0]) / np.linalg.norm([0.35, 0.45, 1.0])  # world -y side
-    vis["/Cameras/default/rotated/<object>"].set_property("position", list(distance * direction))
-
-
 @host_free_ids()  # no MAC-derived (version-1) ids, no uuidd or socket lookup
 def _page(
     model, visual_model, tracks, *, fps, reference_path, title, allowed_roots, max_frames
@@ -170,10 +161,21 @@ def _page(
     window = RecorderWindow()
     vis = window.visualizer()
     anim = Animation(default_framerate=fps)
-    points = [np.zeros((1, 3))]
+    down = _down(model)
+    reach = _reach(model, visual_model, shapes, tracks, times)
+    tracks = _separate(tracks, reach)
+    first = tracks[0].offset
+    focus = [tr for tr in tracks if tr.offset == first]
+    if len(focus) == 1 or len(focus) == len(tracks):
+        focus = list(tracks)  # several rows of ghosts: frame the first row's motion
+    points, seen = [], [np.asarray(tr.offset)[None, :] for tr in tracks]
     for track in tracks:
         poses = _placements(model, visual_model, shapes, track, times)
-        points.append(poses[:, :, :3, 3].reshape(-1, 3))
+        where = poses[:, :, :3, 3].reshape(-1, 3)
+        seen.append(where)
+        if track in focus:
+            points.append(where)
+            points.append(np.asarray(track.offset)[None, :])
         for s, shape in enumerate(shapes):
             node = vis["robots"][track.name][shape.name]
             node.set_object(shape.geometry, shape_material(shape, track.color, track.opacity))
@@ -193,12 +195,26 @@ def _page(
                 mg.LineBasicMaterial(color=0xD62728, linewidth=2.0),
             )
             vis["reference"][f"path_{i}"].set_object(line)
-            points.append(ref + np.asarray(offset))
-    _camera(vis, np.vstack(points))
+            seen.append(ref + np.asarray(offset))
+            if offset == first:
+                points.append(ref + np.asarray(offset))
+    shift = _camera(vis, np.vstack(points), down)
+    vis["/Grid"].set_transform(shift @ _ground(np.vstack(seen), down))
     vis.set_animation(anim, play=True, repetitions=1)
     n_meshes = len({s.mesh_key for s in shapes if s.mesh_key is not None})
-    page = window.to_html(title or f"{model.name} animation")
+    page = window.to_html(_title(title, model), legend=legend_entries(tracks))
     return page, int(times.size), n_meshes, fps
+
+
+def _reach(model, visual_model, shapes, tracks, times) -> float:
+    """Largest distance [m] of any shape from its robot's base over the motion (≥ 0.1)."""
+    stride = max(1, times.size // 20)
+    far = 0.1
+    for tr in tracks[:3]:
+        poses = _placements(model, visual_model, shapes, replace(tr, offset=(0.0, 0.0, 0.0)),
+                            times[::stride])  # fmt: skip
+        far = max(far, float(np.max(np.linalg.norm(poses[:, :, :3, 3], axis=-1), initial=0.0)))
+    return far
 
 
 def render_html(

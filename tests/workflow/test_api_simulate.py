@@ -8,6 +8,7 @@ from matplotlib.figure import Figure
 
 import rbctrl
 from rbctrl.errors import InvalidInputError, SimulationError
+from rbctrl.outputs.plots import NAMES
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +42,7 @@ def test_step_figure_has_a_line_per_controller_and_the_reference(quick_design):
     fig = quick_design.simulate("step", quick=True).plot()
     assert isinstance(fig, Figure) and len(fig.axes) == 2
     labels = [line.get_label() for line in fig.axes[0].get_lines()]
-    assert labels == ["hinf", "pd", "paper", "reference"]
+    assert labels == [NAMES["hinf"], NAMES["pd"], NAMES["paper"], "reference"]
 
 
 def test_disturbance_has_error_and_torque_figures(quick_design):
