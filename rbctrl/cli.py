@@ -34,7 +34,8 @@ EXAMPLES = {
     "  rbctrl plants design.json --n 5 --seed 3 --out plants/",
     "animate": "rbctrl animate results/ --out motion.html\n"
     "  rbctrl animate results/ --experiment montecarlo --out ghosts.html",
-    "demo": "rbctrl demo\n  rbctrl demo --robot ur5 --quick --out ur5-out",
+    "demo": "rbctrl demo\n  rbctrl demo --robot ur5 --quick --out ur5-out\n"
+    "  rbctrl demo --robot ur5 --uncertainty urdf/ur5.payload.toml --out ur5-payload",
 }
 
 
@@ -97,6 +98,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
     p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
+    _design_package_dirs(p)
 
     p = add("plants", "Write Monte Carlo plants of a design as URDF files, with a manifest.")
     p.add_argument("design", type=Path, help="design.json written by 'rbctrl design'")
@@ -112,15 +114,33 @@ def _parser() -> argparse.ArgumentParser:
         help="what to replay (default: the circle; montecarlo: every plant as a ghost)",
     )
     p.add_argument("--out", type=Path, required=True, metavar="FILE.html")
+    _design_package_dirs(p)
 
     p = add("demo", "The paper's whole case study: tables, design, experiments, report.")
     p.add_argument("--robot", default="rr_planar", help="URDF path or robot name")
     _robot_options(p)
+    p.add_argument(
+        "--uncertainty",
+        type=Path,
+        metavar="FILE",
+        help="uncertainty TOML (e.g. urdf/ur5.payload.toml: a 0-3 kg payload)",
+    )
     p.add_argument("--quick", action="store_true", help="fewer samples, shorter runs")
     p.add_argument("--out", type=Path, default=Path("rbctrl-out"), metavar="DIR")
     p.add_argument("--force", action="store_true", help="replace a non-empty --out folder")
     p.add_argument("--seed", type=int, default=0)
     return parser
+
+
+def _design_package_dirs(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--package-dir",
+        action="append",
+        type=Path,
+        metavar="DIR",
+        help="package folder the design was made with (repeatable; a design.json may not "
+        "widen what its URDF reaches, so folders given by hand must be given again)",
+    )
 
 
 def _robot_args(p: argparse.ArgumentParser) -> None:
@@ -231,8 +251,10 @@ def _simulate(args) -> int:
 
             executor = stack.enter_context(dask_executor(args.scheduler))
         with output_folder(args.out, force=args.force, inputs=[args.design]) as work:
+            from rbctrl.workflow.design_file import load_design
+
             sim = run_simulate(
-                args.design,
+                load_design(args.design, package_dirs=args.package_dir),
                 experiment=args.experiment,
                 plants=args.plants,
                 noise=args.noise,
@@ -260,7 +282,9 @@ def _animate(args) -> int:
     from rbctrl.workflow.runner import run_animate
 
     check_output_path(args.out, folder=False)  # before any work
-    info = run_animate(args.results, args.out, experiment=args.experiment)
+    info = run_animate(
+        args.results, args.out, experiment=args.experiment, package_dirs=args.package_dir
+    )
     print(f"wrote {args.out} ({info.size_bytes / 1e6:.2f} MB, {info.n_frames} frames)")
     return 0
 
@@ -270,7 +294,13 @@ def _demo(args) -> int:
     from rbctrl.workflow.demo import run_demo
 
     with output_folder(args.out, force=args.force) as work:  # renamed into place at the end
-        run_demo(robot=_robot(args), quick=args.quick, out=work, seed=args.seed)
+        run_demo(
+            robot=_robot(args),
+            quick=args.quick,
+            out=work,
+            seed=args.seed,
+            uncertainty=args.uncertainty,
+        )
     print(f"report: {args.out / 'report.html'}")
     return 0
 

@@ -67,12 +67,17 @@ def test_corpus_entry(entry, tmp_path, capsys):
     assert main(["design", urdf, *opts, *QUICK, "--out", str(design)]) == 0
     assert json.loads(design.read_text())["controller"]["K"]
     out = tmp_path / "results"
+    dirs = [o for k, v in zip(opts[::2], opts[1::2]) if k == "--package-dir" for o in (k, v)]
     assert (
-        main(["simulate", str(design), "--experiment", "step", "--quick", "--out", str(out)]) == 0
+        main(
+            ["simulate", str(design), "--experiment", "all", "--quick", "--plants", "2"]
+            + [*dirs, "--out", str(out)]
+        )
+        in (0, 3)  # fmt: skip
     )
     assert (out / "results.json").is_file()
     html = tmp_path / "step.html"
-    assert main(["animate", str(out), "--experiment", "step", "--out", str(html)]) == 0
+    assert main(["animate", str(out), "--experiment", "step", *dirs, "--out", str(html)]) == 0
     assert html.stat().st_size > 10_000
     err = capsys.readouterr().err
     assert "internal error" not in err

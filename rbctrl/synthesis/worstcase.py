@@ -55,6 +55,9 @@ class WorstCase:
         evaluations: Norm evaluations in all.
         k_sigma: Half-width of the ξ box.
         inside: Whether (η, φ) lies in the design's polytope (None if not given).
+        held: Parameters of the spec not searched, held at their nominal values: those
+            that are not a relative normal spread of a link mass (a payload, a uniform
+            range, a COM or inertia entry).
     """
 
     parameters: tuple[str, ...]
@@ -69,6 +72,7 @@ class WorstCase:
     evaluations: int
     k_sigma: float
     inside: bool | None = None
+    held: tuple[str, ...] = ()
 
     @property
     def ratio(self) -> float:
@@ -84,6 +88,7 @@ class WorstCase:
             f"worst case over xi in [-{self.k_sigma:g}, {self.k_sigma:g}] sigma and the state box: "
             f"||T_zw||_inf = {self.norm:.4g} = {100 * self.ratio:.4g} % of gamma "
             f"({self.evaluations} evaluations{where})"
+            + (f"; held at nominal: {', '.join(self.held)}" if self.held else "")
         )
 
     def to_dict(self) -> dict:
@@ -102,14 +107,34 @@ class WorstCase:
             "evaluations": self.evaluations,
             "k_sigma": self.k_sigma,
             "inside": self.inside,
+            "held": list(self.held),
             "text": self.describe(),
         }
 
 
+def _searched(p, links) -> bool:
+    return (
+        p.kind == "mass"
+        and p.target in links
+        and p.distribution == "normal"
+        and np.isfinite(p.sigma_percent)
+    )
+
+
 def _mass_parameters(robot, spec):
+    """The searched parameters (relative normal spreads of link masses) and their links."""
     links = [lp.link for lp in robot.links]
-    pars = [p for p in spec.parameters if p.kind == "mass"]
+    pars = [p for p in spec.parameters if _searched(p, links)]
     return pars, [links.index(p.target) for p in pars]
+
+
+def _held(robot, spec) -> tuple[str, ...]:
+    links = [lp.link for lp in robot.links]
+    names = [p.name for p in spec.parameters if not _searched(p, links) and p.kind == "mass"]
+    names += [p.name for p in spec.parameters if p.kind not in ("mass", "damping", "friction")]
+    if getattr(spec, "payload", None) is not None:
+        names.append("payload")
+    return tuple(dict.fromkeys(names))
 
 
 def plant_model(robot, spec, xi, dq) -> tuple[np.ndarray, np.ndarray]:
@@ -248,4 +273,5 @@ def worst_case(
         evaluations=count[0],
         k_sigma=float(k_sigma),
         inside=inside,
+        held=_held(robot, spec),
     )

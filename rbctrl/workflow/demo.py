@@ -17,7 +17,7 @@ import numpy as np
 from rbctrl.control.paper import TABLE2, TABLE3
 from rbctrl.core.io import read_json, write_json
 from rbctrl.outputs.report import Section, write_report
-from rbctrl.workflow.demo_experiments import claims_section, experiments_section
+from rbctrl.workflow.demo_experiments import claims_section, experiments_section, pickup_section
 from rbctrl.workflow.demo_report import summary_items
 from rbctrl.workflow.demo_sections import body_sections
 from rbctrl.workflow.design import run_design
@@ -69,14 +69,25 @@ def run_demo(
     out: str | os.PathLike[str] = "rbctrl-out",
     seed: int = 0,
     executor=None,
+    uncertainty=None,
 ) -> Path:
-    """Run the case study and write the report folder; returns the folder."""
+    """Run the case study and write the report folder; returns the folder.
+
+    ``uncertainty`` is an uncertainty TOML (e.g. ``urdf/ur5.payload.toml``, a 0–3 kg
+    payload) or a spec; by default the file beside the URDF, else 1 % on every mass."""
     quick = quick or bool(os.environ.get("RBCTRL_QUICK"))
     out = Path(out)
     t0 = time.perf_counter()
     n_par, n_st = (200, 50) if quick else (1000, 100)
     _say(f"[1/5] Monte Carlo of the error models: {n_par} parameter samples x {n_st} states")
-    unc = run_uncertainty(robot, n_parameters=n_par, n_states=n_st, seed=seed, verbose=True)
+    unc = run_uncertainty(
+        robot,
+        uncertainty=uncertainty,
+        n_parameters=n_par,
+        n_states=n_st,
+        seed=seed,
+        verbose=True,
+    )
     is_rr = unc.robot.name == "rr_planar"
     _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
     design = run_design(unc.robot, unc=unc, seed=seed, out=out / "design.json")
@@ -110,7 +121,7 @@ def run_demo(
         animation="animation.html",
     )
     write_json(out / "demo.json", {"summary": summary, "animation_bytes": anim.size_bytes})
-    _say(f"done in {time.perf_counter() - t0:.1f} s: {out / 'report.html'}")
+    _say(f"done in {time.perf_counter() - t0:.1f} s")
     return out
 
 
@@ -118,6 +129,8 @@ def _sections(unc, design, sim, is_rr: bool, out: Path) -> list[Section]:
     design_json = read_json(out / "design.json", what="design file")
     secs = body_sections(unc, design, design_json, is_rr)
     secs += [experiments_section(unc.robot, sim, out), claims_section(sim)]
+    if (pick := pickup_section(sim, out)) is not None:
+        secs.append(pick)
     s = Section("Where rbctrl departs from the paper")
     for d in DEPARTURES + ([tables_departure(unc.samples.bounds())] if is_rr else []):
         s.text(d)

@@ -26,7 +26,7 @@ from rbctrl.outputs.captions import (
 from rbctrl.outputs.report import Section, Verdict, fmt_num, table_html
 from rbctrl.workflow.demo_report import _joints_text, verdict_of
 
-__all__ = ["claims_section", "experiments_section"]
+__all__ = ["claims_section", "experiments_section", "pickup_section"]
 
 _TITLES = {
     "step": "Step response (Fig. 3)",
@@ -192,4 +192,42 @@ def claims_section(sim) -> Section:
         )
     s.table(["claim", "metric", "PD", "H∞", "PD / H∞", "verdict", "per joint"], rows)
     s.text("A claim holds when PD / H∞ > 1 (H∞ better).")
+    return s
+
+
+def pickup_section(sim, out: Path) -> Section | None:
+    """The pick-up experiment (a design over a payload): per controller and joint, the
+    largest error before and after the payload is grasped; ``None`` without one."""
+    body = sim.results.get("pickup")
+    if not body:
+        return None
+    s = Section("Pick-up: the arm grasps the payload mid-path, the model does not know")
+    st = body.get("settings") or {}
+    if st:
+        s.table(
+            ["setting", "value"], [[setting_label(k), _setting_value(v)] for k, v in st.items()]
+        )
+    per = body["per_joint"]
+    ctrls = list(per)
+    n = len(next(iter(per.values()))["max_error_after_rad"])
+    rows = []
+    for i in range(n):
+        rows.append(
+            [f"joint {i + 1}"]
+            + [fmt_num(per[c]["max_error_before_rad"][i], 3) for c in ctrls]
+            + [fmt_num(per[c]["max_error_after_rad"][i], 3) for c in ctrls]
+        )
+    head = ["joint"] + [f"{controller_name(c)} before [rad]" for c in ctrls]
+    head += [f"{controller_name(c)} after [rad]" for c in ctrls]
+    s.table(head, rows)
+    worst = {c: max(per[c]["max_error_after_rad"]) for c in ctrls}
+    if "hinf" in worst and "pd" in worst and worst["hinf"] > 0:
+        s.text(
+            f"After the pick-up the largest joint error is {fmt_num(worst['hinf'], 3)} rad with "
+            f"rbctrl's K and {fmt_num(worst['pd'], 3)} rad with PD "
+            f"({fmt_num(worst['pd'] / worst['hinf'], 3)}× larger)."
+        )
+    fig = out / "figures" / "pickup.png"
+    if fig.is_file():
+        s.figure(fig, "Joint errors through the pick-up (dashed line: the grasp)", "")
     return s

@@ -90,7 +90,8 @@ class Design:
                     "phi",
                     "lambda_ratio",
                 )
-            },
+            }
+            | ({"payload": unc["payload"]} if "payload" in unc else {}),
             "polytope": {
                 "method": self.polytope.method,
                 "description": self.polytope.description,

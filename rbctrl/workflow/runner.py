@@ -134,9 +134,43 @@ def run_simulate(
             progress=verbose,
         )
     results = _results(loaded, exps, seed=seed, quick=quick)
+    pickup = None
+    payload = (loaded.data.get("uncertainty") or {}).get("payload")
+    if payload and experiment == "all":
+        pickup = _run_pickup(robot, gains, payload, quick=quick, seed=seed)
+        results["pickup"] = pickup.to_dict()
     if out is not None:
         _write(Path(out), robot, exps, {**results, "design": os.path.relpath(loaded.path, out)})
+        if pickup is not None:
+            from rbctrl.experiments.pickup import plot_pickup
+
+            plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
     return SimulationRun(loaded, exps, results)
+
+
+def _run_pickup(robot, gains, payload: dict, *, quick: bool, seed: int):
+    """The pick-up experiment of a design over a payload: the largest payload of the design's
+    range, at its recorded COM and shape, grasped half-way along the circle while every
+    controller keeps the identified (payload-free) model."""
+    from rbctrl.experiments.pickup import run_pickup
+    from rbctrl.uncertainty.payload import make_payload
+
+    mass = float(payload["mass_range_kg"][1])
+    shape = payload.get("shape", "point")
+    size = payload.get("size_m") or []
+    extra = {}
+    if shape == "sphere" and size:
+        extra["radius"] = float(size[0])
+    elif shape == "box" and size:
+        extra["size"] = [float(x) for x in size]
+    spec = make_payload(
+        robot, mass, com=payload.get("com_m", (0, 0, 0)), shape=shape,
+        frame=payload.get("frame"), **extra,
+    )  # fmt: skip
+    duration = 2.0 if quick else 4.0
+    return run_pickup(
+        robot, gains, mass, payload=spec, t_pick=duration / 2, duration=duration, seed=seed
+    )
 
 
 #: Keys of a controller's entry in results.json (None where the run diverged).
@@ -238,11 +272,14 @@ def run_animate(
     design: str | os.PathLike[str] | None = None,
     experiment: str | None = None,
     fps: float = 30.0,
+    package_dirs=None,
 ) -> ExportInfo:
     """Replay a results folder as one offline HTML file (H∞ solid, baselines ghosted).
 
     The circle is shown with its reference path when it was simulated, else the first
     experiment found; Monte Carlo plants become translucent ghosts of the step.
+    ``package_dirs`` allows package folders given explicitly (as ``--package-dir``) when
+    the design records them (:func:`rbctrl.workflow.design_file.load_design`).
     """
     folder = Path(results_dir)
     results = read_json(folder / "results.json", what="results file")
@@ -251,7 +288,7 @@ def run_animate(
         raise DesignFileError(
             f"no design.json beside {folder} (pass design=...)", value=str(design_path)
         )
-    loaded = load_design(design_path)
+    loaded = load_design(design_path, package_dirs=package_dirs)
     try:
         data = np.load(folder / "trajectories.npz")
     except (OSError, ValueError) as exc:

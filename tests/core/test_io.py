@@ -87,7 +87,7 @@ def test_two_runs_cannot_share_a_folder(tmp_path):
 
 @pytest.mark.parametrize("kind", ["nonempty", "symlink", "fifo", "device", "parent_file",
                                   "too_long", "readonly"])  # fmt: skip
-def test_bad_output_paths_are_one_line_refusals(tmp_path, kind):
+def test_bad_output_paths_are_one_line_refusals(tmp_path, kind, monkeypatch):
     """Each unusable --out is an ExportError naming it, raised before any work."""
     out = tmp_path / "run"
     if kind == "nonempty":
@@ -106,9 +106,17 @@ def test_bad_output_paths_are_one_line_refusals(tmp_path, kind):
     elif kind == "too_long":
         out = tmp_path / ("a" * 300)
     else:
-        if os.geteuid() == 0:
-            pytest.skip("root writes into read-only folders")
         tmp_path.chmod(0o500)
+        if os.geteuid() == 0:  # root writes anywhere: the permission check is what is tested
+            real_access = os.access
+            ro = os.path.realpath(tmp_path)
+
+            def access(path, mode, *a, **k):
+                if os.path.realpath(path) == ro and mode & os.W_OK:
+                    return False
+                return real_access(path, mode, *a, **k)
+
+            monkeypatch.setattr(os, "access", access)
     try:
         with pytest.raises(ExportError) as info:
             check_output_path(out, folder=True)

@@ -132,3 +132,33 @@ def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
     assert code == 3
     printed = capsys.readouterr().out
     assert "FAILED: rbctrl's K diverged in disturbance" in printed
+
+
+@pytest.mark.slow
+def test_a_payload_design_adds_the_pick_up_experiment(tmp_path):
+    """A design over a payload range gets the pick-up experiment in results.json and the
+    report: per-joint errors before and after the grasp for rbctrl's K and PD, and the
+    grasp makes every controller's largest error grow."""
+    from rbctrl.uncertainty.payload import payload_spec_path
+    from rbctrl.workflow.demo_experiments import pickup_section
+
+    unc = run_uncertainty(
+        "ur5", uncertainty=payload_spec_path("ur5"), n_parameters=60, n_states=20, seed=0
+    )
+    run_design(unc.robot, unc=unc, seed=0, out=tmp_path / "d.json", quick=True)
+    sim = run_simulate(tmp_path / "d.json", quick=True, plants=2, out=tmp_path / "sim")
+    per = sim.results["pickup"]["per_joint"]
+    assert {"hinf", "pd"} <= set(per)
+    for c in ("hinf", "pd"):
+        assert max(per[c]["max_error_after_rad"]) > max(per[c]["max_error_before_rad"])
+    assert (tmp_path / "sim" / "figures" / "pickup.png").is_file()
+    assert pickup_section(sim, tmp_path / "sim") is not None
+    plain = dataclasses_replace_results(sim)
+    assert pickup_section(plain, tmp_path / "sim") is None
+
+
+def dataclasses_replace_results(sim):
+    """The same run without its pick-up block (what a design without a payload gives)."""
+    import dataclasses
+
+    return dataclasses.replace(sim, results={k: v for k, v in sim.results.items() if k != "pickup"})
