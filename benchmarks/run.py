@@ -311,13 +311,19 @@ def markdown(rows: list[dict], mach: dict, demo: dict | None, dep: dict | None) 
             "",
             f"Seed {res['seed']}, wall time {demo['wall_s']:.1f} s on the machine above.",
             "",
-            "| claim | metric | PD | rbctrl H∞ | PD / H∞ | holds |",
+            "PD and H∞: the largest value over the joints; the ratio is the worst joint's "
+            "(claims are judged per joint).",
+            "",
+            "| claim | metric | PD | rbctrl H∞ | worst-joint PD / H∞ | verdict |",
             "| --- | --- | ---: | ---: | ---: | --- |",
         ]
         for name, c in res["claims"].items():
+            verdict = c.get("verdict", "holds" if c["holds"] else "fails")
+            if c.get("worse_joints"):
+                verdict += " (" + ", ".join(map(str, c["worse_joints"])) + ")"
             lines.append(
                 f"| {name} | {c['metric']} | {_g(c['pd'])} | {_g(c['hinf'])} | "
-                f"{_g(c['ratio'])} | {'yes' if c['holds'] else 'no'} |"
+                f"{_g(c['ratio'])} | {verdict} |"
             )
         lines += ["", "Design (`design.json`):", ""]
         for key, value in _design_lines(des):

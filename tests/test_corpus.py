@@ -68,13 +68,8 @@ def test_corpus_entry(entry, tmp_path, capsys):
     assert json.loads(design.read_text())["controller"]["K"]
     out = tmp_path / "results"
     dirs = [o for k, v in zip(opts[::2], opts[1::2]) if k == "--package-dir" for o in (k, v)]
-    assert (
-        main(
-            ["simulate", str(design), "--experiment", "all", "--quick", "--plants", "2"]
-            + [*dirs, "--out", str(out)]
-        )
-        in (0, 3)  # fmt: skip
-    )
+    argv = ["simulate", str(design), "--experiment", "all", "--quick", "--plants", "2"]
+    assert main([*argv, *dirs, "--out", str(out)]) == 0  # 3: rbctrl's K failed a claim
     assert (out / "results.json").is_file()
     html = tmp_path / "step.html"
     assert main(["animate", str(out), "--experiment", "step", *dirs, "--out", str(html)]) == 0

@@ -115,14 +115,22 @@ def run_simulate(
     robot, gains = loaded.robot, loaded.gains
     circle_noise = {} if noise is None else {"noise": SensorNoise(noise, 10 * noise)}
     exps = {}
-    if "step" in wanted:
-        exps["step"] = run_step(robot, gains, duration=2.0 if quick else 5.0, seed=seed)
-    if "circle" in wanted:
-        exps["circle"] = run_circle(
-            robot, gains, turns=1 if quick else 2, seed=seed, **circle_noise
-        )
-    if "disturbance" in wanted:
-        exps["disturbance"] = run_disturbance(robot, gains, duration=1.5 if quick else 3.0)
+    from rbctrl.core.progress import Progress
+
+    bar = Progress("experiments", enabled=None if verbose else False, unit="exp")
+    todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
+    for i, name in enumerate(todo):
+        bar(i, len(todo), running=name)
+        if name == "step":
+            exps["step"] = run_step(robot, gains, duration=2.0 if quick else 5.0, seed=seed)
+        elif name == "circle":
+            exps["circle"] = run_circle(
+                robot, gains, turns=1 if quick else 2, seed=seed, **circle_noise
+            )
+        else:
+            exps["disturbance"] = run_disturbance(robot, gains, duration=1.5 if quick else 3.0)
+    if todo:
+        bar(len(todo), len(todo))
     if "montecarlo" in wanted:
         exps["monte_carlo"] = run_monte_carlo(
             robot,
