@@ -102,6 +102,15 @@ def run_demo(
         verbose=True,
         executor=executor,
     )
+    if unc.spec.payload is not None:  # γ against the payload mass, rbctrl's K and PD
+        from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
+
+        res = design.result
+        gains = {k: v for k, v in sim.design.gains.items() if k in ("hinf", "pd")}
+        sweep = payload_sweep(
+            unc.robot, unc.spec, gains, gamma=res.gamma, weights=res.weights, seed=seed
+        )
+        plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
     _say("[4/5] animation")
     anim = run_animate(out, out / "animation.html")
     _say("[5/5] report")

@@ -230,4 +230,12 @@ def pickup_section(sim, out: Path) -> Section | None:
     fig = out / "figures" / "pickup.png"
     if fig.is_file():
         s.figure(fig, "Joint errors through the pick-up (dashed line: the grasp)", "")
+    sweep = out / "figures" / "payload_sweep.png"
+    if sweep.is_file():
+        s.figure(
+            sweep,
+            "Worst fresh-plant H∞ norm against the payload mass (shaded: the design's range)",
+            "The frozen-state norm sees the payload through η and φ only; its gravity acts "
+            "through λ, which the pick-up above shows.",
+        )
     return s
