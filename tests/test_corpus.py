@@ -51,7 +51,8 @@ def test_manifest_is_complete():
 @pytest.mark.slow
 @pytest.mark.parametrize("entry", ENTRIES, ids=[e["name"] for e in ENTRIES])
 def test_corpus_entry(entry, tmp_path, capsys):
-    """A runnable arm designs, simulates and animates; a refused one names its defect."""
+    """A runnable arm designs, simulates, animates and runs the quick demo (report and
+    animation written); a refused one names its defect."""
     urdf = str(CORPUS / entry["urdf"])
     opts = robot_options(entry)
     if entry["expected"] == "refused":
@@ -74,6 +75,10 @@ def test_corpus_entry(entry, tmp_path, capsys):
     html = tmp_path / "step.html"
     assert main(["animate", str(out), "--experiment", "step", *dirs, "--out", str(html)]) == 0
     assert html.stat().st_size > 10_000
+    demo = tmp_path / "demo"
+    assert main(["demo", "--robot", urdf, *opts, "--quick", "--out", str(demo)]) == 0
+    assert (demo / "report.html").stat().st_size > 10_000
+    assert (demo / "animation.html").stat().st_size > 10_000
     err = capsys.readouterr().err
     assert "internal error" not in err
 

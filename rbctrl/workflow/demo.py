@@ -21,6 +21,7 @@ from rbctrl.workflow.demo_experiments import claims_section, experiments_section
 from rbctrl.workflow.demo_report import summary_items
 from rbctrl.workflow.demo_sections import body_sections
 from rbctrl.workflow.design import run_design
+from rbctrl.workflow.design_file import load_design
 from rbctrl.workflow.pipeline import run_uncertainty
 from rbctrl.workflow.runner import run_animate, run_simulate
 
@@ -93,8 +94,10 @@ def run_demo(
     design = run_design(unc.robot, unc=unc, seed=seed, out=out / "design.json")
     _say(design.summary())
     _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
+    # the package folders this run was given (on the command line) may be read back
+    dirs = list(unc.robot.package_dirs)
     sim = run_simulate(
-        out / "design.json",
+        load_design(out / "design.json", package_dirs=dirs),
         quick=quick,
         plants=6 if quick else 20,
         seed=seed,
@@ -112,7 +115,7 @@ def run_demo(
         )
         plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
     _say("[4/5] animation")
-    anim = run_animate(out, out / "animation.html")
+    anim = run_animate(out, out / "animation.html", package_dirs=dirs)
     _say("[5/5] report")
     sections = _sections(unc, design, sim, is_rr, out)
     summary = summary_items(
