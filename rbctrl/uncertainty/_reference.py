@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters, sample_body_parameters
 from rbctrl.uncertainty.sampling import ErrorModelSamples, _draws, _pack, needs_body_parameters
 from rbctrl.uncertainty.spec import UncertaintySpec
 
@@ -20,23 +21,35 @@ __all__ = ["sample_error_models_naive"]
 def sample_error_models_naive(
     robot, spec: UncertaintySpec, n_parameters: int, n_states: int, *, seed: int = 0
 ) -> ErrorModelSamples:
-    """Reference loop: a perturbed copy per sample, CRBA and RNEA per state (slow)."""
+    """Reference loop: a perturbed copy per sample, CRBA and RNEA per state (slow).
+
+    The copy scales the link masses (:meth:`~rbctrl.model.robot.Robot.perturbed`) or, for a
+    spec with a payload, COM or inertia entries, carries the sampled body parameters
+    (:func:`rbctrl.uncertainty.inertia_sampling.robot_with_body_parameters`).
+    """
     xi, q, v, (scale, viscous, coulomb), (eta, lam, phi) = _draws(
         robot, spec, n_parameters, n_states, seed
     )
     if needs_body_parameters(spec):
-        from rbctrl.uncertainty.body_sampling import fill_error_models_naive
+        bodies = sample_body_parameters(robot, spec, xi, scale)
 
-        fill_error_models_naive(robot, spec, xi, (scale, viscous, coulomb), q, v, (eta, lam, phi))
-        return _pack(eta, lam, phi, q, v, xi, seed)
-    links = [lp.link for lp in robot.links]
+        def plant_of(k: int):
+            return robot_with_body_parameters(
+                robot, bodies[k], viscous=viscous[k], coulomb=coulomb[k]
+            )
+    else:
+        links = [lp.link for lp in robot.links]
+
+        def plant_of(k: int):
+            return robot.perturbed(
+                mass_scale=dict(zip(links, scale[k])),
+                damping=dict(zip(robot.joint_names, viscous[k])),
+                friction=dict(zip(robot.joint_names, coulomb[k])),
+            )
+
     nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
     for k in range(n_parameters):
-        plant = robot.perturbed(
-            mass_scale=dict(zip(links, scale[k])),
-            damping=dict(zip(robot.joint_names, viscous[k])),
-            friction=dict(zip(robot.joint_names, coulomb[k])),
-        )
+        plant = plant_of(k)
         model, data = plant.model, plant.data
         for s in range(n_states):
             M_hat, h_hat = nominal[s]

@@ -11,8 +11,8 @@ once as coef · basis (a thin SVD: its rank is the number of independent directi
 one per link-mass scale and one for a payload of fixed shape), so every parameter sample
 costs one rank × n² product, and η, λ, φ follow Eqs. (12)–(13) as in
 :mod:`rbctrl.uncertainty.sampling`.
-:func:`fill_error_models_naive` is the reference: a model copy per sample with its body
-inertias replaced, CRBA and RNEA per state.
+:func:`rbctrl.uncertainty._reference.sample_error_models_naive` is the reference: a model
+copy per sample with its body inertias replaced, CRBA and RNEA per state.
 """
 
 from __future__ import annotations
@@ -20,11 +20,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-import pinocchio as pin
 
-from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters, sample_body_parameters
+from rbctrl.uncertainty.inertia_sampling import sample_body_parameters
 
-__all__ = ["body_regressors", "fill_error_models", "fill_error_models_naive"]
+__all__ = ["body_regressors", "fill_error_models"]
 
 
 def body_regressors(robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -95,24 +94,3 @@ def fill_error_models(
         lam[sl] = np.matmul(inv, dh[..., None])[..., 0]
         if progress is not None:
             progress(sl.stop, S)
-
-
-def fill_error_models_naive(robot, spec, xi, factors, q, v, out) -> None:
-    """Reference for :func:`fill_error_models`: one model copy per sample (slow)."""
-    scale, viscous, coulomb = factors
-    eta, lam, phi = out
-    bodies = sample_body_parameters(robot, spec, xi, scale)
-    nominal = [(robot.mass_matrix(qs), robot.nonlinear_effects(qs, vs)) for qs, vs in zip(q, v)]
-    for k in range(xi.shape[0]):
-        plant = robot_with_body_parameters(robot, bodies[k], viscous=viscous[k], coulomb=coulomb[k])
-        model, data = plant.model, plant.data
-        for s in range(q.shape[0]):
-            M_hat, h_hat = nominal[s]
-            M = pin.crba(model, data, q[s])
-            M = np.triu(M) + np.triu(M, 1).T
-            h = pin.nonLinearEffects(model, data, q[s], v[s])
-            h = h + plant.viscous * v[s] + plant.coulomb * np.sign(v[s])
-            inv = np.linalg.inv(M)
-            phi[s, k] = inv
-            eta[s, k] = inv @ M_hat
-            lam[s, k] = inv @ (h - h_hat)
