@@ -372,12 +372,12 @@ def markdown(
         + (f", {load[0]:.2f} at the end" if load else "")
         + ".",
         "",
-        "| row | value | unit | baseline | ratio | load |",
-        "| --- | ---: | --- | ---: | ---: | --- |",
+        "| row | value | unit | baseline | ratio | load | peak RSS [MB] |",
+        "| --- | ---: | --- | ---: | ---: | --- | ---: |",
     ]
     lines += [
         f"| {r['name']} | {_g(r['value'])} | {r['unit']} | {_g(r['baseline'])} | {_g(r['ratio'])} "
-        f"| {_load_cell(r)} |"
+        f"| {_load_cell(r)} | {_g(r['max_rss_mb']) if 'max_rss_mb' in r else ''} |"
         for r in rows
     ]
     if stage_data:
