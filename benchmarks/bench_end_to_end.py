@@ -18,7 +18,15 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["import_rows", "pytest_row", "rbctrl_command", "run_child", "show_command", "user_rows"]
+__all__ = [
+    "import_rows",
+    "pytest_row",
+    "rbctrl_command",
+    "run_child",
+    "show_command",
+    "slowest_tests",
+    "user_rows",
+]
 
 
 def rbctrl_command() -> list[str]:
@@ -152,6 +160,34 @@ def import_rows(quick: bool) -> list[dict]:
     ]
 
 
-def pytest_row(root: Path) -> dict:
-    """The README's test command, ``pytest`` in the repository root, in a fresh process."""
-    return _row("readme_pytest", [sys.executable, "-m", "pytest", "-q"], cwd=root)
+def pytest_row(root: Path) -> list[dict]:
+    """The README's test command, ``pytest`` in the repository root, in a fresh process, and
+    its slowest test (setup + call + teardown, from a JUnit XML report the same run writes;
+    issue 24 asks for no test outside the ``slow`` marker over 5 s)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        xml = Path(tmp) / "junit.xml"
+        row = _row("readme_pytest", [sys.executable, "-m", "pytest", "-q", f"--junit-xml={xml}"],
+                   cwd=root)  # fmt: skip
+        row["command"] = "pytest -q (with a JUnit XML report)"
+        times = slowest_tests(xml)
+    name, slowest = times[0]
+    slow_row = {
+        "name": "readme_pytest_slowest_test",
+        "value": slowest,
+        "unit": f"s, {name} (baseline: the mean test of {len(times)})",
+        "baseline": sum(t for _, t in times) / len(times),
+        "ratio": slowest / (sum(t for _, t in times) / len(times)),
+        "over_5_s": [n for n, t in times if t > 5.0],
+    }
+    return [row, slow_row]
+
+
+def slowest_tests(xml: Path) -> list[tuple[str, float]]:
+    """(test id, seconds) of every test case of a JUnit XML report, slowest first."""
+    import xml.etree.ElementTree as ET
+
+    cases = [
+        (f"{c.get('classname', '')}::{c.get('name', '')}", float(c.get("time", 0.0)))
+        for c in ET.parse(xml).getroot().iter("testcase")
+    ]
+    return sorted(cases, key=lambda c: -c[1])

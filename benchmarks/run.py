@@ -535,7 +535,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.tests:
         from bench_end_to_end import pytest_row
 
-        rows.append(pytest_row(Path(__file__).resolve().parents[1]))
+        rows += pytest_row(Path(__file__).resolve().parents[1])
     print(f"{'name':<44}{'value':>12}{'baseline':>12}{'ratio':>9}  unit")
     for r in rows:
         print(

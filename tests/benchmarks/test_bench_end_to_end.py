@@ -29,3 +29,15 @@ def test_commands_are_shown_without_machine_paths():
     assert "/" not in shown and shown.endswith(
         f"demo --uncertainty {sys.executable.split('/')[-1]}"
     )
+
+
+def test_slowest_tests_reads_every_case_slowest_first(tmp_path):
+    """Every test case of a JUnit report is read with its time, slowest first."""
+    from bench_end_to_end import slowest_tests
+
+    xml = tmp_path / "j.xml"
+    xml.write_text(
+        '<testsuites><testsuite><testcase classname="a" name="x" time="0.5"/>'
+        '<testcase classname="b" name="y" time="6.25"/></testsuite></testsuites>'
+    )
+    assert slowest_tests(xml) == [("b::y", 6.25), ("a::x", 0.5)]
