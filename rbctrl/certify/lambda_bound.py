@@ -57,6 +57,7 @@ __all__ = [
     "MAX_CORNERS",
     "PEAK_MAX_JOINTS",
     "LambdaBound",
+    "covers_text",
     "error_sentence",
     "lambda_bound",
     "steady_bound",
@@ -68,6 +69,8 @@ DEFAULT_MARGIN = 1.1
 PEAK_MAX_JOINTS = 3
 #: Corners of the parameter box enumerated for the steady bound (beyond: draws only).
 MAX_CORNERS = 1024
+#: Random states, local-search starts per joint and fresh check states of the steady search.
+DEFAULT_STATES, DEFAULT_STARTS, DEFAULT_CHECK = 1024, 6, 1024
 _GRAVITY_KINDS = ("mass", "com_x", "com_y", "com_z")
 
 
@@ -88,6 +91,8 @@ class LambdaBound:
         worst_q: Configuration where each joint's steady bound is reached, (n, nq) [rad].
         n_corners: Parameter-box corners enumerated per state.
         alpha: α of the invariant ellipsoid [1/s] (NaN without one).
+        covers: The set the steady bound covers (rest poses, parameters, friction).
+        checked_max: Largest per-joint value at the fresh check states [rad] (≤ the bound).
     """
 
     per_joint_steady: np.ndarray
@@ -100,6 +105,8 @@ class LambdaBound:
     worst_q: np.ndarray
     n_corners: int
     alpha: float = float("nan")
+    covers: str = ""
+    checked_max: np.ndarray | None = None
 
     @property
     def steady(self) -> float:
@@ -128,7 +135,33 @@ class LambdaBound:
             "margin": self.margin,
             "alpha": self.alpha if np.isfinite(self.alpha) else None,
             "method": self.method,
+            "covers": self.covers,
+            "checked_max_rad": None if self.checked_max is None else fin(self.checked_max),
         }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> LambdaBound:
+        """The bound back from the ``lambda_bound`` block of design.json (None → NaN)."""
+
+        def arr(key):
+            return np.array([np.nan if x is None else x for x in d.get(key) or []], float)
+
+        n = len(d["per_joint_steady_rad"])
+        return cls(
+            per_joint_steady=arr("per_joint_steady_rad"),
+            per_joint_peak=arr("per_joint_peak_rad") if d.get("per_joint_peak_rad") else
+            np.full(n, np.nan),
+            lambda_max=arr("lambda_max_rad_s2"),
+            n_samples=int(d.get("n_samples", 0)),
+            method=str(d.get("method", "")),
+            margin=float(d.get("margin", 1.0)),
+            steady_friction=arr("steady_friction_rad"),
+            worst_q=np.asarray(d.get("worst_q_rad") or np.zeros((n, 0)), float),
+            n_corners=int(d.get("n_corners", 0)),
+            alpha=np.nan if d.get("alpha") is None else float(d["alpha"]),
+            covers=str(d.get("covers", "")),
+            checked_max=None if d.get("checked_max_rad") is None else arr("checked_max_rad"),
+        )  # fmt: skip
 
 
 def _box(spec, k_sigma: float):
@@ -202,11 +235,38 @@ def _bodies(robot, spec, xi: np.ndarray) -> np.ndarray:
         return np.concatenate(rows) if rows else np.zeros((0, robot.nv, 10))
 
 
+def _refine(f, i: int, start: np.ndarray, lo, hi, maxiter: int) -> np.ndarray:
+    """Local maximum of joint i's bound f(dq)[i] over the box from ``start`` (L-BFGS-B)."""
+    res = minimize(
+        lambda z: -f(z)[i], start, method="L-BFGS-B", bounds=list(zip(lo, hi)),
+        options={"maxiter": maxiter},
+    )  # fmt: skip
+    return res.x if -res.fun > f(start)[i] else start
+
+
 def steady_bound(
-    robot, spec, K, *, k_sigma: float = 3.0, n_states: int = 256, n_draws: int = 64, seed=0
+    robot,
+    spec,
+    K,
+    *,
+    k_sigma: float = 3.0,
+    n_states: int = DEFAULT_STATES,
+    n_draws: int = 64,
+    n_starts: int = DEFAULT_STARTS,
+    n_check: int = DEFAULT_CHECK,
+    seed=0,
 ):
-    """Per-joint steady bound over the box (module docstring): (bound, widening by friction
-    over the friction-free |K_p⁻¹M̂⁻¹Δg|, worst q, corners enumerated) [rad]."""
+    """Per-joint steady bound over the box (module docstring).
+
+    The max over q: ``n_states`` random states, a local search from the ``n_starts`` best of
+    them per joint, then ``n_check`` fresh random states; a fresh state above the searched
+    maximum starts one more local search (so the result is ≥ every state evaluated).
+
+    Returns:
+        (bound, widening by friction over the friction-free |K_p⁻¹M̂⁻¹Δg|, worst q,
+        corners enumerated) [rad], and a dict of the search: ``checked_max`` (largest value
+        at the fresh states per joint [rad]), ``n_evaluated`` states.
+    """
     n = robot.nv
     Kp = np.asarray(K, dtype=float)[:, :n]
     xi, n_corners = _gravity_draws(spec, k_sigma, n_draws, seed)
@@ -217,8 +277,10 @@ def steady_bound(
     zero = np.zeros(n)
     Kp_inv = np.linalg.inv(Kp)
     zn = np.zeros(n)  # D = I (scaled D did not tighten the RR arm's bound)
+    count = [0]
 
     def at(dq) -> tuple[np.ndarray, np.ndarray]:
+        count[0] += 1
         q = robot.integrate(robot.neutral(), dq)
         Minv = np.linalg.inv(robot.mass_matrix(q))
         dg = dPi @ robot.regressor(q, zero, zero).T  # (draws, n) [N·m]
@@ -229,25 +291,35 @@ def steady_bound(
         tot = _scaled_bound(zn, M, dg, delta, Kp_inv)
         return tot, tot - exact
 
+    def value(dq) -> np.ndarray:
+        return at(dq)[0]
+
     lo, hi = spec.q_range[:, 0], spec.q_range[:, 1]
-    u = np.random.default_rng([seed, 21]).uniform(size=(int(n_states), n))
-    dqs = lo + u * (hi - lo)
-    vals = np.array([at(dq)[0] for dq in dqs])
-    bound, fr_share, worst = np.empty(n), np.empty(n), np.empty((n, n))
+    rng = np.random.default_rng([seed, 21])
+    dqs = lo + rng.uniform(size=(int(n_states), n)) * (hi - lo)
+    vals = np.array([value(dq) for dq in dqs])
+    worst = np.empty((n, n))
     for i in range(n):
-        start = dqs[int(np.argmax(vals[:, i]))]
-        res = minimize(
-            lambda z, i=i: -at(z)[0][i],
-            start,
-            method="L-BFGS-B",
-            bounds=list(zip(lo, hi)),
-            options={"maxiter": 60},
-        )
-        best = res.x if -res.fun > vals[:, i].max() else start
-        tot, fr = at(best)
-        bound[i], fr_share[i], worst[i] = tot[i], fr[i], best
+        best, best_v = dqs[int(np.argmax(vals[:, i]))], -np.inf
+        for k in np.argsort(vals[:, i])[::-1][: max(int(n_starts), 1)]:
+            x = _refine(value, i, dqs[k], lo, hi, 100)
+            if (v := value(x)[i]) > best_v:
+                best, best_v = x, v
+        worst[i] = best
+    fresh = lo + rng.uniform(size=(int(n_check), n)) * (hi - lo)
+    checked = np.array([value(dq) for dq in fresh]).reshape(-1, n)
+    bound, fr_share = np.empty(n), np.empty(n)
+    for i in range(n):
+        if len(checked) and checked[:, i].max() > value(worst[i])[i]:
+            worst[i] = _refine(value, i, fresh[int(np.argmax(checked[:, i]))], lo, hi, 100)
+        tot, fr = at(worst[i])
+        bound[i], fr_share[i] = tot[i], fr[i]
     qs = np.array([robot.integrate(robot.neutral(), w) for w in worst])
-    return bound, fr_share, qs, n_corners
+    info = {
+        "checked_max": checked.max(axis=0) if len(checked) else np.zeros(n),
+        "n_evaluated": count[0],
+    }
+    return bound, fr_share, qs, n_corners, info
 
 
 def lambda_bound(
@@ -259,7 +331,7 @@ def lambda_bound(
     vertices=(),
     margin: float = DEFAULT_MARGIN,
     k_sigma: float = 3.0,
-    n_states: int = 256,
+    n_states: int = DEFAULT_STATES,
     seed: int = 0,
     peak: bool | None = None,
 ) -> LambdaBound:
@@ -284,7 +356,7 @@ def lambda_bound(
         raise InvalidInputError(f"margin must be ≥ 1, got {margin}", value=margin)
     peak_on = n <= PEAK_MAX_JOINTS if peak is None else bool(peak)
     lam_max = margin * np.abs(samples.lam).max(axis=0)
-    steady, fr, qs, n_corners = steady_bound(
+    steady, fr, qs, n_corners, info = steady_bound(
         robot, spec, K, k_sigma=k_sigma, n_states=n_states, seed=seed
     )
     Bl = np.vstack([np.zeros((n, n)), np.eye(n)])
@@ -301,25 +373,52 @@ def lambda_bound(
         how = "not computed" + ("" if len(vertices) else " (no vertices)")
     method = (
         f"steady: K_p^-1 Mhat^-1 (g - ghat) with the friction rest set, at {n_corners} "
-        f"parameter-box corners and the draws, max over {n_states} states + local search; "
-        f"peak: {how}"
+        f"parameter-box corners and the draws, max over {n_states} states + a local search "
+        f"from the {DEFAULT_STARTS} best per joint, then {DEFAULT_CHECK} fresh states "
+        f"({info['n_evaluated']} states evaluated); peak: {how}"
     )
     return LambdaBound(
-        steady, peak, lam_max, len(samples.lam), method, float(margin), fr, qs, n_corners, alpha
+        steady, peak, lam_max, len(samples.lam), method, float(margin), fr, qs, n_corners,
+        alpha, covers_text(robot, spec, k_sigma, n_corners), info["checked_max"],
+    )  # fmt: skip
+
+
+def covers_text(robot, spec, k_sigma: float = 3.0, n_corners: int = 0) -> str:
+    """What the steady bound covers, in words: rest poses of the state box, the declared
+    parameters that move gravity (masses, COMs: corners of their box) and friction."""
+    kinds = sorted({p.kind for p in spec.parameters if p.kind in _GRAVITY_KINDS})
+    box = (
+        f"{', '.join(kinds)} over their box (normal: +-{k_sigma:g} sigma; {n_corners} corners)"
+        if kinds
+        else "no gravity parameter declared"
     )
+    fr = _coulomb_max(robot, spec, k_sigma)
+    friction = (
+        "Coulomb friction up to its box maximum (the stiction rest set)"
+        if np.any(fr > 0)
+        else "no friction in the model or the spec"
+    )
+    return f"rest poses in the state box (frozen, at rest), {box}, {friction}"
 
 
 def error_sentence(bound: LambdaBound, gamma: float | None = None, w_peak=None) -> str:
-    """ "joint error ≤ X rad from the model mismatch (λ), ≤ Y from the disturbance (w)".
+    """ "joint error ≤ X rad from the model mismatch (λ) [over the set covered], ≤ Y from the
+    disturbance (w)".
 
-    Y is ``w_peak`` [rad] if given (a peak bound of the w channel), else the energy gain γ.
+    Y is ``w_peak`` [rad] if given (a joint-error bound of the w channel); else only the
+    energy gain γ is certified for w, and the sentence says so.
     """
     x = f"{bound.steady:.3g} rad at rest"
     if np.isfinite(bound.peak):
         x += f" ({bound.peak:.3g} rad peak in motion)"
     head = f"joint error <= {x} from the model mismatch (lambda)"
+    if bound.covers:
+        head += f" over {bound.covers}"
     if w_peak is not None:
-        return f"{head}, <= {float(np.max(w_peak)):.3g} rad from the disturbance (w)"
+        return f"{head}; <= {float(np.max(w_peak)):.3g} rad from the disturbance (w)"
     if gamma is not None:
-        return f"{head}; ||z||_2 <= {gamma:.4g} ||w||_2 from the disturbance (w, energy gain)"
+        return (
+            f"{head}; from the disturbance (w) only the energy gain ||z||_2 <= {gamma:.4g} "
+            "||w||_2 is certified (no joint-error bound in rad)"
+        )
     return f"{head}; the disturbance (w) is not bounded here"

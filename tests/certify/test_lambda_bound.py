@@ -43,7 +43,7 @@ def test_single_pose_fixed_payload_is_the_rest_error(frictionless, tmp_path):
     spec = fix_payload_mass(_spec(frictionless, tmp_path, masses=False), 0.3)
     q = np.array([0.7, 0.4])
     spec = replace(spec, q_range=np.array([q, q]).T)
-    bound, widen, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
+    bound, widen, _, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
     dg = attach_payload(frictionless, spec.payload, 0.3).gravity(q) - frictionless.gravity(q)
     ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(frictionless.mass_matrix(q), dg)))
     np.testing.assert_allclose(bound, ref, rtol=1e-9)
@@ -56,7 +56,7 @@ def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path)
     spec = _spec(frictionless, tmp_path)
     q = np.array([1.1, 0.5])
     spec1 = replace(spec, q_range=np.array([q, q]).T)
-    bound, _, _, n_corners = steady_bound(frictionless, spec1, K_RR, n_states=4)
+    bound, _, _, n_corners, _ = steady_bound(frictionless, spec1, K_RR, n_states=4)
     assert n_corners == 8
     M_hat, g_hat = frictionless.mass_matrix(q), frictionless.gravity(q)
     links = {lp.link: lp for lp in frictionless.links}
@@ -95,7 +95,7 @@ def test_hold_with_stick_slip_friction_stays_bounded(rr, tmp_path):
     path = tmp_path / "rr.toml"
     path.write_text(text + "\n[payload]\nmass = [0.0, 0.3]\n")
     spec = load_spec(rr, path)
-    bound, widen, qs, _ = steady_bound(rr, spec, K_RR, n_states=64)
+    bound, widen, qs, _, _ = steady_bound(rr, spec, K_RR, n_states=64)
     assert np.all(widen > 0)  # friction widens the rest set
     lb = lambda_bound(rr, spec, K_RR, sample_error_models(rr, spec, 10, 10), n_states=64)
     np.testing.assert_allclose(lb.per_joint_steady, bound)
