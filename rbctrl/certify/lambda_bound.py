@@ -56,6 +56,7 @@ __all__ = [
     "DEFAULT_MARGIN",
     "MAX_CORNERS",
     "PEAK_MAX_JOINTS",
+    "SEARCH_MARGIN",
     "LambdaBound",
     "covers_text",
     "error_sentence",
@@ -71,6 +72,10 @@ PEAK_MAX_JOINTS = 3
 MAX_CORNERS = 1024
 #: Random states, local-search starts per joint and fresh check states of the steady search.
 DEFAULT_STATES, DEFAULT_STARTS, DEFAULT_CHECK = 1024, 6, 1024
+#: Relative margin on the searched maximum over q: the local search stops within its
+#: tolerance of a maximum (1e-6 relative on the RR arm, a maximum on the box's face), so
+#: the bound is (1 + SEARCH_MARGIN) × the largest value found.
+SEARCH_MARGIN = 1e-3
 _GRAVITY_KINDS = ("mass", "com_x", "com_y", "com_z")
 
 
@@ -260,7 +265,8 @@ def steady_bound(
 
     The max over q: ``n_states`` random states, a local search from the ``n_starts`` best of
     them per joint, then ``n_check`` fresh random states; a fresh state above the searched
-    maximum starts one more local search (so the result is ≥ every state evaluated).
+    maximum starts one more local search (so the result is ≥ every state evaluated). The
+    bound is that maximum times 1 + :data:`SEARCH_MARGIN`.
 
     Returns:
         (bound, widening by friction over the friction-free |K_p⁻¹M̂⁻¹Δg|, worst q,
@@ -313,7 +319,7 @@ def steady_bound(
         if len(checked) and checked[:, i].max() > value(worst[i])[i]:
             worst[i] = _refine(value, i, fresh[int(np.argmax(checked[:, i]))], lo, hi, 100)
         tot, fr = at(worst[i])
-        bound[i], fr_share[i] = tot[i], fr[i]
+        bound[i], fr_share[i] = (1 + SEARCH_MARGIN) * tot[i], fr[i]
     qs = np.array([robot.integrate(robot.neutral(), w) for w in worst])
     info = {
         "checked_max": checked.max(axis=0) if len(checked) else np.zeros(n),
@@ -375,7 +381,7 @@ def lambda_bound(
         f"steady: K_p^-1 Mhat^-1 (g - ghat) with the friction rest set, at {n_corners} "
         f"parameter-box corners and the draws, max over {n_states} states + a local search "
         f"from the {DEFAULT_STARTS} best per joint, then {DEFAULT_CHECK} fresh states "
-        f"({info['n_evaluated']} states evaluated); peak: {how}"
+        f"({info['n_evaluated']} states evaluated), x (1 + {SEARCH_MARGIN:g}); peak: {how}"
     )
     return LambdaBound(
         steady, peak, lam_max, len(samples.lam), method, float(margin), fr, qs, n_corners,

@@ -36,9 +36,14 @@ __all__ = [
     "PickupResult",
     "bound_ratios",
     "plot_pickup",
+    "rest_reference",
     "run_hold_check",
     "run_pickup",
 ]
+
+#: Seconds of the hold run behind a steady error (the UR5 0–3 kg design's slowest closed-loop
+#: pole is −1.2 /s: 20 s leaves it at e^{−24}).
+HOLD_DURATION = 20.0
 
 
 @dataclass(frozen=True)
@@ -126,6 +131,7 @@ def run_pickup(
     saturate: bool = False,
     friction: str = "stick_slip",
     lambda_bound=None,
+    hold_duration: float = HOLD_DURATION,
 ) -> PickupResult:
     """Every controller of ``gains`` tracks the reference; the payload is picked at t_pick.
 
@@ -141,7 +147,10 @@ def run_pickup(
             (period 4 s) through the start configuration ``q0``.
         noise, seed, saturate, friction: As :func:`rbctrl.experiments.scenarios.run_circle`.
         lambda_bound: A :class:`~rbctrl.certify.lambda_bound.LambdaBound` of the first
-            controller: the result records bound / error per joint (:func:`bound_ratios`).
+            controller: the result records bound / error per joint (:func:`bound_ratios`);
+            the steady error is that of one more run of the first controller holding
+            θᵈ = q0 still, the payload picked at once, for ``hold_duration`` [s] (the steady
+            bound is a bound at rest; the circle never comes to rest).
 
     Raises:
         SimulationError: t_pick not a control tick inside the horizon.
@@ -192,15 +201,21 @@ def run_pickup(
     res = PickupResult(runs, before, after, t_pick, float(mass), settings)
     if lambda_bound is not None:
         first = next(iter(runs))
-        res = replace(res, bound_check={first: bound_ratios(res, first, lambda_bound)})
+        hold = run_hold_check(
+            robot, gains[first], lambda_bound, [mass], [q0], payload=payload,
+            duration=hold_duration, dt=dt, friction=friction, saturate=saturate,
+        )  # fmt: skip
+        check = bound_ratios(res, first, lambda_bound, steady=hold.steady[0, 0])
+        check["steady_from"] = f"holding q0 still for {hold_duration:g} s after the pick-up"
+        res = replace(res, bound_check={first: check})
     return res
 
 
-def bound_ratios(result: PickupResult, name: str, bound) -> dict:
-    """Bound / simulated error per joint: the steady bound against the error at the end of
-    the run (:meth:`PickupResult.steady_error`) and the peak bound against max |e| after
-    t_pick; ``holds`` says whether every error is within its bound."""
-    steady = result.steady_error(name)
+def bound_ratios(result: PickupResult, name: str, bound, steady=None) -> dict:
+    """Bound / simulated error per joint: the steady bound against ``steady`` (default the
+    error at the end of the run, :meth:`PickupResult.steady_error`) and the peak bound
+    against max |e| after t_pick; ``holds`` says whether every error is within its bound."""
+    steady = result.steady_error(name) if steady is None else np.asarray(steady, float)
     peak = np.asarray(result.after[name].max_error_per_joint_rad, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         r_s = bound.per_joint_steady / steady
@@ -209,11 +224,14 @@ def bound_ratios(result: PickupResult, name: str, bound) -> dict:
         "steady_error_rad": steady,
         "steady_bound_rad": bound.per_joint_steady,
         "steady_ratio": r_s,
-        "steady_ratio_of_largest": bound.steady / float(steady.max()),
+        "steady_ratio_of_largest": (
+            bound.steady / float(steady.max()) if steady.max() > 0 else float("inf")
+        ),
         "peak_error_rad": peak,
         "peak_bound_rad": bound.per_joint_peak,
         "peak_ratio": r_p,
         "holds": bool(np.all(steady <= bound.per_joint_steady)),
+        "covers": getattr(bound, "covers", ""),
     }
 
 
@@ -225,12 +243,17 @@ class HoldCheck:
         masses: Payload masses [kg], (m,). poses: Held configurations θᵈ [rad], (p, nq).
         steady: Steady |e_i| at the end of each run [rad], (m, p, n).
         bound: Per-joint steady bound [rad], (n,).
+        drift: max_i |mean e_i over the last 0.2 s − over the 0.2 s ending 1 s earlier| per
+            run [rad], (m, p): how far from rest the run still is.
+        rest: The configuration each run came to rest at [rad], (m, p, nq).
     """
 
     masses: np.ndarray
     poses: np.ndarray
     steady: np.ndarray
     bound: np.ndarray
+    drift: np.ndarray | None = None
+    rest: np.ndarray | None = None
 
     @property
     def largest(self) -> float:
@@ -263,20 +286,52 @@ class HoldCheck:
                 "ratio_bound_over_largest": self.ratio,
                 "per_joint_ratio": self.per_joint_ratio(),
                 "holds": self.holds,
+                "drift_rad": self.drift,
+                "rest_q_rad": self.rest,
             }
         )
 
 
+def rest_reference(robot, loaded, K, q) -> np.ndarray:
+    """θᵈ at which the plant ``loaded`` under the computed-torque law of ``robot`` and gain K
+    rests at q: at rest M̂(q) K_p (θᵈ − q) = g(q) − ĝ(q) (Eq. 10 with θ̈ = θ̇ = 0, no
+    friction force needed), so θᵈ = q + K_p⁻¹M̂(q)⁻¹(g(q) − ĝ(q)) [rad]."""
+    q = np.asarray(q, dtype=float)
+    n = robot.nv
+    dg = loaded.gravity(q) - robot.gravity(q)
+    e = np.linalg.solve(np.asarray(K, float)[:, :n], np.linalg.solve(robot.mass_matrix(q), dg))
+    return robot.integrate(q, e)
+
+
 def run_hold_check(
-    robot, K, bound, masses, poses, *, payload=None, duration: float = 10.0, t_pick=0.01, **kw
+    robot,
+    K,
+    bound,
+    masses,
+    poses,
+    *,
+    payload=None,
+    duration: float = HOLD_DURATION,
+    t_pick=0.01,
+    aim: bool = False,
+    **kw,
 ) -> HoldCheck:
     """Hold each pose (θᵈ constant), pick the payload at t_pick, run to ``duration`` [s]
-    and compare the steady error with ``bound`` (a LambdaBound); noise off by default."""
+    and compare the steady error with ``bound`` (a LambdaBound); noise off by default.
+
+    ``aim``: hold θᵈ = :func:`rest_reference` of each pose and mass instead, so that the arm
+    comes to rest at the pose itself (e.g. at the bound's worst configurations).
+    """
     kw.setdefault("noise", None)
     poses = np.atleast_2d(np.asarray(poses, dtype=float))
+    payload = make_payload(robot, 0.0) if payload is None else payload
     steady = np.empty((len(masses), len(poses), robot.nv))
+    drift = np.empty((len(masses), len(poses)))
+    rest = np.empty((len(masses), len(poses), robot.nq))
     for a, m in enumerate(masses):
+        loaded = attach_payload(robot, payload, float(m))
         for b, q in enumerate(poses):
+            qd = rest_reference(robot, loaded, K, q) if aim else q
             res = run_pickup(
                 robot,
                 {"k": K},
@@ -284,12 +339,18 @@ def run_hold_check(
                 payload=payload,
                 t_pick=t_pick,
                 duration=duration,
-                trajectory=JointStep(q, q),
-                q0=q,
+                trajectory=JointStep(qd, qd),
+                q0=qd,
                 **kw,
             )
+            run = res.runs["k"]
             steady[a, b] = res.steady_error("k")
-    return HoldCheck(np.asarray(masses, float), poses, steady, np.asarray(bound.per_joint_steady))
+            earlier = (run.t >= run.t[-1] - 1.2) & (run.t < run.t[-1] - 1.0)
+            drift[a, b] = np.abs(steady[a, b] - np.abs(run.e[earlier]).mean(axis=0)).max()
+            rest[a, b] = run.q[-1]
+    return HoldCheck(
+        np.asarray(masses, float), poses, steady, np.asarray(bound.per_joint_steady), drift, rest
+    )
 
 
 def plot_pickup(result: PickupResult, path=None):

@@ -7,7 +7,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from rbctrl.certify.lambda_bound import error_sentence, lambda_bound, steady_bound
+from rbctrl.certify.lambda_bound import (
+    SEARCH_MARGIN,
+    LambdaBound,
+    error_sentence,
+    lambda_bound,
+    steady_bound,
+)
 from rbctrl.errors import InvalidInputError
 from rbctrl.experiments.pickup import run_hold_check
 from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
@@ -39,20 +45,22 @@ def _spec(robot, tmp_path, payload="[0.0, 0.3]", masses=True):
 
 def test_single_pose_fixed_payload_is_the_rest_error(frictionless, tmp_path):
     """One pose, a fixed 0.3 kg payload, no friction: the steady bound is
-    |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| with g_loaded from a loaded copy's own gravity."""
+    |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| (times the search margin) with g_loaded from a loaded copy's
+    own gravity."""
     spec = fix_payload_mass(_spec(frictionless, tmp_path, masses=False), 0.3)
     q = np.array([0.7, 0.4])
     spec = replace(spec, q_range=np.array([q, q]).T)
     bound, widen, _, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
     dg = attach_payload(frictionless, spec.payload, 0.3).gravity(q) - frictionless.gravity(q)
     ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(frictionless.mass_matrix(q), dg)))
-    np.testing.assert_allclose(bound, ref, rtol=1e-9)
+    np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * ref, rtol=1e-9)
     assert np.all(widen == 0.0)
 
 
 def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path):
     """At one pose the bound over masses ±3σ and payload 0–0.3 kg equals the largest
-    |e_ss| over an 11 × 11 × 11 grid of the box (the map is multilinear: corners win)."""
+    |e_ss| over an 11 × 11 × 11 grid of the box (the map is multilinear: corners win), times
+    the search margin."""
     spec = _spec(frictionless, tmp_path)
     q = np.array([1.1, 0.5])
     spec1 = replace(spec, q_range=np.array([q, q]).T)
@@ -70,7 +78,7 @@ def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path)
                 dg = attach_payload(plant, spec.payload, m).gravity(q) - g_hat
                 e = np.linalg.solve(K_RR[:, :2], np.linalg.solve(M_hat, dg))
                 worst = np.maximum(worst, np.abs(e))
-    np.testing.assert_allclose(bound, worst, rtol=1e-6)
+    np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * worst, rtol=1e-6)
 
 
 def test_hold_without_friction_is_bounded_within_three_times(frictionless, tmp_path):
@@ -137,3 +145,79 @@ def test_rest_set_bound_is_the_closed_form_per_joint():
     ref = np.sqrt(np.einsum("ri,ij,rj->r", Kinv, Si, Kinv)) * rest
     np.testing.assert_allclose(_scaled_bound(z, M, dg, delta, Kinv), ref, rtol=1e-10)
     assert _scaled_bound(z, -M, dg, delta, Kinv).tolist() == [np.inf] * n
+
+
+def test_bound_is_above_a_dense_grid_of_the_state_box(frictionless, tmp_path):
+    """Over the whole RR state box the searched bound is ≥ the largest exact rest error
+    |K_p⁻¹M̂⁻¹(g − ĝ)| on a 41 × 41 grid of q at every corner of the parameter box (masses
+    ±3σ, payload 0 or 0.3 kg, plants built by perturbing and loading the model), and within
+    2 % of it (the search is not looser than the grid's resolution)."""
+    spec = _spec(frictionless, tmp_path)
+    bound, _, _, _, info = steady_bound(frictionless, spec, K_RR, n_states=64, n_check=64)
+    plants = [
+        attach_payload(
+            frictionless.perturbed(
+                mass_scale={"link1": 1 + 3 * s1 * 0.0653e-2, "link2": 1 + 3 * s2 * 0.0291e-2}
+            ),
+            spec.payload,
+            m,
+        )
+        for s1 in (-1, 1)
+        for s2 in (-1, 1)
+        for m in (0.0, 0.3)
+    ]
+    (a, b), (c, d) = spec.q_range
+    worst = np.zeros(2)
+    for q1 in np.linspace(a, b, 41):
+        for q2 in np.linspace(c, d, 41):
+            q = np.array([q1, q2])
+            A = np.linalg.inv(K_RR[:, :2]) @ np.linalg.inv(frictionless.mass_matrix(q))
+            g_hat = frictionless.gravity(q)
+            for plant in plants:
+                worst = np.maximum(worst, np.abs(A @ (plant.gravity(q) - g_hat)))
+    assert np.all(bound >= worst)
+    assert np.all(bound <= 1.02 * worst)
+    assert np.all(info["checked_max"] <= bound + 1e-12)
+
+
+def test_sentence_names_the_covered_set_and_round_trips(frictionless, rr, tmp_path):
+    """The sentence says which set the bound covers (the state box's rest poses, the
+    parameters, friction or none); the design.json block reads back to the same bound."""
+    spec = _spec(frictionless, tmp_path)
+    s = sample_error_models(frictionless, spec, 5, 5, seed=3)
+    lb = lambda_bound(frictionless, spec, K_RR, s, n_states=16)
+    text = error_sentence(lb, gamma=1.5)
+    assert "over rest poses in the state box" in text and "mass over their box" in text
+    assert "no friction" in text and "no joint-error bound in rad" in text
+    back = LambdaBound.from_dict(lb.to_dict())
+    np.testing.assert_allclose(back.per_joint_steady, lb.per_joint_steady)
+    np.testing.assert_allclose(back.worst_q, lb.worst_q)
+    assert back.covers == lb.covers and np.isnan(back.peak)
+    text_rr = error_sentence(lambda_bound(rr, spec, K_RR, s, n_states=16))
+    assert "Coulomb friction" in text_rr
+
+
+@pytest.mark.slow
+def test_ur5_payload_bound_holds_every_hold_within_three_times(ur5):
+    """UR5 designed over the bundled 0–3 kg payload: holding the start pose, 3 random poses
+    of the state box and (aimed at) the bound's worst poses with 1.5 and 3 kg, every
+    simulated steady error is within its joint's bound and the bound is ≤ 3× the largest."""
+    from rbctrl.experiments.scaling import start_pose
+    from rbctrl.pipeline.design import run_design
+    from rbctrl.uncertainty.options import SamplingOptions
+    from rbctrl.uncertainty.payload import payload_spec_path
+
+    d = run_design(ur5, uncertainty=payload_spec_path("ur5"), sampling=SamplingOptions(100, 30))
+    lb, K, spec = d.lambda_bound, d.result.K, d.uncertainty.spec
+    lo, hi = spec.q_range.T
+    poses = np.vstack(
+        [start_pose(ur5), lo + np.random.default_rng(4).uniform(size=(3, 6)) * (hi - lo)]
+    )
+    masses = [1.5, 3.0]
+    held = run_hold_check(ur5, K, lb, masses, poses, payload=spec.payload)
+    aimed = run_hold_check(ur5, K, lb, masses, lb.worst_q, payload=spec.payload, aim=True)
+    steady = np.concatenate([held.steady.reshape(-1, 6), aimed.steady.reshape(-1, 6)])
+    assert np.all(steady <= lb.per_joint_steady)
+    assert lb.steady <= 3.0 * steady.max()
+    assert max(held.drift.max(), aimed.drift.max()) < 1e-3 * steady.max()
+    np.testing.assert_allclose(aimed.rest[1], lb.worst_q, atol=1e-4)

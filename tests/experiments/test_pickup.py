@@ -8,7 +8,7 @@ import pytest
 from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import SimulationError
 from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
-from rbctrl.experiments.pickup import plot_pickup, run_pickup
+from rbctrl.experiments.pickup import plot_pickup, rest_reference, run_hold_check, run_pickup
 from rbctrl.polytope.build import build_polytope
 from rbctrl.polytope.vertex import error_model
 from rbctrl.simulation.simulator import simulate
@@ -110,16 +110,25 @@ def test_ur5_payload_design_certifies(ur5):
     assert d.uncertainty.spec.to_dict()["payload"]["mass_range_kg"] == [0.0, 3.0]
 
 
-def test_pickup_records_bound_over_error(rr):
-    """run_pickup with a λ bound records, per joint, the steady bound over the steady
-    error at the end of the run and the peak bound over max |e| after t_pick."""
+@pytest.fixture(scope="module")
+def rr_frictionless(rr):
+    """The RR arm without Coulomb friction (a unique rest point)."""
+    from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
+
+    return robot_with_body_parameters(
+        rr, rr.dynamic_parameters().reshape(2, 10), coulomb=np.zeros(2)
+    )
+
+
+K_RR = np.hstack([100.0 * np.eye(2), 20.0 * np.eye(2)])
+
+
+def _bound(steady, peak):
     from rbctrl.certify.lambda_bound import LambdaBound
 
-    K = np.hstack([100.0 * np.eye(2), 20.0 * np.eye(2)])
-    q = np.array([0.6, 0.9])
-    bound = LambdaBound(
-        per_joint_steady=np.array([0.5, 0.4]),
-        per_joint_peak=np.array([0.8, 0.7]),
+    return LambdaBound(
+        per_joint_steady=np.array(steady),
+        per_joint_peak=np.array(peak),
         lambda_max=np.ones(2),
         n_samples=1,
         method="test",
@@ -128,15 +137,45 @@ def test_pickup_records_bound_over_error(rr):
         worst_q=np.zeros((2, 2)),
         n_corners=0,
     )
-    traj = JointStep(q, q)
+
+
+def test_pickup_records_bound_over_error(rr_frictionless):
+    """run_pickup with a λ bound records, per joint, the steady bound over the error of a
+    hold at q0 after the pick-up (which equals the rest error |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| at
+    the configuration reached) and the peak bound over max |e| after t_pick."""
+    from rbctrl.uncertainty.payload import attach_payload, make_payload
+
+    robot = rr_frictionless
+    q = np.array([0.6, 0.9])
+    bound = _bound([0.5, 0.4], [0.8, 0.7])
     res = run_pickup(
-        rr, {"k": K}, 0.3, t_pick=0.1, duration=1.0, trajectory=traj, q0=q, lambda_bound=bound
-    )
+        robot, {"k": K_RR}, 0.3, t_pick=0.1, duration=1.0, q0=q, lambda_bound=bound,
+        hold_duration=4.0,
+    )  # fmt: skip
     chk = res.bound_check["k"]
-    steady = np.abs(res.runs["k"].e[res.runs["k"].t >= 0.8]).mean(axis=0)
-    np.testing.assert_allclose(chk["steady_error_rad"], steady)
-    np.testing.assert_allclose(chk["steady_ratio"], bound.per_joint_steady / steady)
+    loaded = attach_payload(robot, make_payload(robot, 0.3), 0.3)
+    hold = run_hold_check(robot, K_RR, bound, [0.3], [q], duration=4.0)
+    rest = hold.rest[0, 0]
+    dg = loaded.gravity(rest) - robot.gravity(rest)
+    ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(robot.mass_matrix(rest), dg)))
+    np.testing.assert_allclose(chk["steady_error_rad"], ref, rtol=1e-5)
+    np.testing.assert_allclose(chk["steady_ratio"], bound.per_joint_steady / ref, rtol=1e-5)
     peak = np.asarray(res.after["k"].max_error_per_joint_rad)
     np.testing.assert_allclose(chk["peak_ratio"], bound.per_joint_peak / peak)
-    assert chk["holds"] == bool(np.all(steady <= bound.per_joint_steady))
+    assert chk["holds"] == bool(np.all(ref <= bound.per_joint_steady))
     assert res.to_dict()["lambda_bound_check"]["k"]["steady_bound_rad"] == [0.5, 0.4]
+
+
+def test_aimed_hold_rests_at_the_pose(rr_frictionless):
+    """Holding θᵈ = rest_reference(q) with the payload, the arm comes to rest at q itself,
+    and its steady error is θᵈ − q."""
+    from rbctrl.uncertainty.payload import attach_payload, make_payload
+
+    robot, q = rr_frictionless, np.array([1.2, -0.4])
+    hold = run_hold_check(robot, K_RR, _bound([1.0, 1.0], [1.0, 1.0]), [0.3], [q], duration=8.0,
+                          aim=True)  # fmt: skip
+    np.testing.assert_allclose(hold.rest[0, 0], q, atol=1e-6)
+    qd = rest_reference(robot, attach_payload(robot, make_payload(robot, 0.3), 0.3), K_RR, q)
+    np.testing.assert_allclose(hold.steady[0, 0], np.abs(qd - q), rtol=1e-4)
+    assert np.abs(qd - q).min() > 1e-2  # the aim moves the reference
+    assert hold.drift[0, 0] < 1e-6 and hold.holds
