@@ -23,15 +23,16 @@ import numpy as np
 
 from rbctrl.core.io import save_figure
 from rbctrl.errors import SimulationError
+from rbctrl.experiments.hold import HOLD_DURATION, HoldCheck, rest_reference, run_hold_check
 from rbctrl.experiments.metrics import Metrics, compute_metrics
 from rbctrl.experiments.scenarios import CIRCLE_NOISE
 from rbctrl.experiments.setup import build_controllers, default_circle, jsonable, start_or
 from rbctrl.simulation.inverse_kinematics import circle_trajectory
 from rbctrl.simulation.simulator import SimulationResult, simulate
-from rbctrl.simulation.trajectories import JointStep
 from rbctrl.uncertainty.payload import PayloadSpec, attach_payload, make_payload
 
 __all__ = [
+    "HOLD_DURATION",
     "HoldCheck",
     "PickupResult",
     "bound_ratios",
@@ -40,10 +41,6 @@ __all__ = [
     "run_hold_check",
     "run_pickup",
 ]
-
-#: Seconds of the hold run behind a steady error (the UR5 0–3 kg design's slowest closed-loop
-#: pole is −1.2 /s: 20 s leaves it at e^{−24}).
-HOLD_DURATION = 20.0
 
 
 @dataclass(frozen=True)
@@ -149,7 +146,7 @@ def run_pickup(
         lambda_bound: A :class:`~rbctrl.certify.lambda_bound.LambdaBound` of the first
             controller: the result records bound / error per joint (:func:`bound_ratios`);
             the steady error is that of one more run of the first controller holding
-            θᵈ = q0 still, the payload picked at once, for ``hold_duration`` [s] (the steady
+            θᵈ = q0 still with the payload, for ``hold_duration`` [s] (the steady
             bound is a bound at rest; the circle never comes to rest).
 
     Raises:
@@ -203,10 +200,10 @@ def run_pickup(
         first = next(iter(runs))
         hold = run_hold_check(
             robot, gains[first], lambda_bound, [mass], [q0], payload=payload,
-            duration=hold_duration, dt=dt, friction=friction, saturate=saturate,
+            duration=hold_duration, dt=dt, friction=friction, saturate=saturate, seed=seed,
         )  # fmt: skip
         check = bound_ratios(res, first, lambda_bound, steady=hold.steady[0, 0])
-        check["steady_from"] = f"holding q0 still for {hold_duration:g} s after the pick-up"
+        check["steady_from"] = f"holding q0 still with the payload for {hold_duration:g} s"
         res = replace(res, bound_check={first: check})
     return res
 
@@ -233,124 +230,6 @@ def bound_ratios(result: PickupResult, name: str, bound, steady=None) -> dict:
         "holds": bool(np.all(steady <= bound.per_joint_steady)),
         "covers": getattr(bound, "covers", ""),
     }
-
-
-@dataclass(frozen=True)
-class HoldCheck:
-    """Pick-up while holding still, at several masses and poses, against a λ bound.
-
-    Attributes:
-        masses: Payload masses [kg], (m,). poses: Held configurations θᵈ [rad], (p, nq).
-        steady: Steady |e_i| at the end of each run [rad], (m, p, n).
-        bound: Per-joint steady bound [rad], (n,).
-        drift: max_i |mean e_i over the last 0.2 s − over the 0.2 s ending 1 s earlier| per
-            run [rad], (m, p): how far from rest the run still is.
-        rest: The configuration each run came to rest at [rad], (m, p, nq).
-    """
-
-    masses: np.ndarray
-    poses: np.ndarray
-    steady: np.ndarray
-    bound: np.ndarray
-    drift: np.ndarray | None = None
-    rest: np.ndarray | None = None
-
-    @property
-    def largest(self) -> float:
-        """Largest simulated steady error over runs and joints [rad]."""
-        return float(self.steady.max())
-
-    @property
-    def holds(self) -> bool:
-        """Every simulated steady error is within its joint's bound."""
-        return bool(np.all(self.steady <= self.bound))
-
-    @property
-    def ratio(self) -> float:
-        """Largest bound over the largest simulated steady error."""
-        return float(self.bound.max() / self.largest)
-
-    def per_joint_ratio(self) -> np.ndarray:
-        """Bound_i over the largest simulated |e_i|."""
-        return self.bound / self.steady.max(axis=(0, 1))
-
-    def to_dict(self) -> dict:
-        """JSON-ready form."""
-        return jsonable(
-            {
-                "masses_kg": self.masses,
-                "poses_rad": self.poses,
-                "steady_error_rad": self.steady,
-                "steady_bound_rad": self.bound,
-                "largest_error_rad": self.largest,
-                "ratio_bound_over_largest": self.ratio,
-                "per_joint_ratio": self.per_joint_ratio(),
-                "holds": self.holds,
-                "drift_rad": self.drift,
-                "rest_q_rad": self.rest,
-            }
-        )
-
-
-def rest_reference(robot, loaded, K, q) -> np.ndarray:
-    """θᵈ at which the plant ``loaded`` under the computed-torque law of ``robot`` and gain K
-    rests at q: at rest M̂(q) K_p (θᵈ − q) = g(q) − ĝ(q) (Eq. 10 with θ̈ = θ̇ = 0, no
-    friction force needed), so θᵈ = q + K_p⁻¹M̂(q)⁻¹(g(q) − ĝ(q)) [rad]."""
-    q = np.asarray(q, dtype=float)
-    n = robot.nv
-    dg = loaded.gravity(q) - robot.gravity(q)
-    e = np.linalg.solve(np.asarray(K, float)[:, :n], np.linalg.solve(robot.mass_matrix(q), dg))
-    return robot.integrate(q, e)
-
-
-def run_hold_check(
-    robot,
-    K,
-    bound,
-    masses,
-    poses,
-    *,
-    payload=None,
-    duration: float = HOLD_DURATION,
-    t_pick=0.01,
-    aim: bool = False,
-    **kw,
-) -> HoldCheck:
-    """Hold each pose (θᵈ constant), pick the payload at t_pick, run to ``duration`` [s]
-    and compare the steady error with ``bound`` (a LambdaBound); noise off by default.
-
-    ``aim``: hold θᵈ = :func:`rest_reference` of each pose and mass instead, so that the arm
-    comes to rest at the pose itself (e.g. at the bound's worst configurations).
-    """
-    kw.setdefault("noise", None)
-    poses = np.atleast_2d(np.asarray(poses, dtype=float))
-    payload = make_payload(robot, 0.0) if payload is None else payload
-    steady = np.empty((len(masses), len(poses), robot.nv))
-    drift = np.empty((len(masses), len(poses)))
-    rest = np.empty((len(masses), len(poses), robot.nq))
-    for a, m in enumerate(masses):
-        loaded = attach_payload(robot, payload, float(m))
-        for b, q in enumerate(poses):
-            qd = rest_reference(robot, loaded, K, q) if aim else q
-            res = run_pickup(
-                robot,
-                {"k": K},
-                float(m),
-                payload=payload,
-                t_pick=t_pick,
-                duration=duration,
-                trajectory=JointStep(qd, qd),
-                q0=qd,
-                **kw,
-            )
-            run = res.runs["k"]
-            steady[a, b] = res.steady_error("k")
-            earlier = (run.t >= run.t[-1] - 1.2) & (run.t < run.t[-1] - 1.0)
-            drift[a, b] = np.abs(steady[a, b] - np.abs(run.e[earlier]).mean(axis=0)).max()
-            rest[a, b] = run.q[-1]
-    return HoldCheck(
-        np.asarray(masses, float), poses, steady, np.asarray(bound.per_joint_steady), drift, rest
-    )
 
 
 def plot_pickup(result: PickupResult, path=None):

@@ -116,7 +116,8 @@ def run_simulate(
     payload = (loaded.data.get("uncertainty") or {}).get("payload")
     if payload and experiment == "all":
         try:
-            pickup = _run_pickup(robot, loaded.gains, payload, options)
+            bound = loaded.data.get("lambda_bound")
+            pickup = _run_pickup(robot, loaded.gains, payload, options, bound)
             results["pickup"] = pickup.to_dict()
         except RbctrlError as exc:  # no experiment's failure stops the report
             results["outcome"]["messages"].append(f"pickup: could not run ({exc.message})")
@@ -142,11 +143,18 @@ def _guarded(name: str, run: Callable[[], Any]) -> Any:
 
 
 def _run_pickup(
-    robot: Robot, gains: dict[str, np.ndarray], payload: dict, options: ExperimentOptions
+    robot: Robot,
+    gains: dict[str, np.ndarray],
+    payload: dict,
+    options: ExperimentOptions,
+    bound: dict | None = None,
 ) -> PickupResult:
     """The pick-up experiment of a design over a payload: the largest payload of the design's
     range, at its recorded COM and shape, grasped half-way along the circle while every
-    controller keeps the identified (payload-free) model."""
+    controller keeps the identified (payload-free) model. With the design's ``lambda_bound``
+    block, rbctrl's K is also held still at θ₀ with the payload and its steady error set
+    against the bound (the ratio is recorded)."""
+    from rbctrl.certify.lambda_bound import LambdaBound
     from rbctrl.experiments.pickup import run_pickup
     from rbctrl.uncertainty.payload import make_payload
 
@@ -163,6 +171,9 @@ def _run_pickup(
         frame=payload.get("frame"), **extra,
     )  # fmt: skip
     duration = options.pickup_duration
+    lam = LambdaBound.from_dict(bound) if bound and "hinf" in gains else None
+    if lam is not None:  # the bound is rbctrl's K's: its controller first
+        gains = {"hinf": gains["hinf"], **gains}
     return run_pickup(
         robot,
         gains,
@@ -172,6 +183,7 @@ def _run_pickup(
         duration=duration,
         q0=start_pose(robot, seed=options.seed),
         seed=options.seed,
+        lambda_bound=lam,
     )
 
 

@@ -276,6 +276,16 @@ def pickup_section(sim, out: Path) -> Section | None:
             f"rbctrl's K and {fmt_num(worst['pd'], 3)} rad with PD "
             f"({fmt_num(worst['pd'] / worst['hinf'], 3)}× larger)."
         )
+    for c, chk in (body.get("lambda_bound_check") or {}).items():  # issue 19 item 3
+        err = max(x for x in chk["steady_error_rad"] if x is not None)
+        verdict = "within" if chk["holds"] else "NOT within"
+        s.text(
+            f"Model mismatch (λ): holding θ₀ still with the payload, {controller_name(c)}'s "
+            f"largest steady joint error is {fmt_num(err, 3)} rad against the certified "
+            f"{fmt_num(max(chk['steady_bound_rad']), 3)} rad (bound / error = "
+            f"{fmt_num(chk['steady_ratio_of_largest'], 3)}; {verdict} the bound on every "
+            f"joint). The bound covers {chk.get('covers') or 'the design set'}."
+        )
     fig = out / "figures" / "pickup.png"
     if fig.is_file():
         s.figure(fig, "Joint errors through the pick-up (dashed line: the grasp)", "")

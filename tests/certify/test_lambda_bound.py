@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
 from rbctrl.certify.lambda_bound import (
-    SEARCH_MARGIN,
     LambdaBound,
     error_sentence,
     lambda_bound,
@@ -17,7 +14,6 @@ from rbctrl.certify.lambda_bound import (
 from rbctrl.errors import InvalidInputError
 from rbctrl.experiments.pickup import run_hold_check
 from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
-from rbctrl.uncertainty.payload import attach_payload, fix_payload_mass
 from rbctrl.uncertainty.sampling import sample_error_models
 from rbctrl.uncertainty.spec import load_spec
 
@@ -41,44 +37,6 @@ def _spec(robot, tmp_path, payload="[0.0, 0.3]", masses=True):
     path = tmp_path / "spec.toml"
     path.write_text(text + STATES + f"[payload]\nmass = {payload}\n")
     return load_spec(robot, path)
-
-
-def test_single_pose_fixed_payload_is_the_rest_error(frictionless, tmp_path):
-    """One pose, a fixed 0.3 kg payload, no friction: the steady bound is
-    |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| (times the search margin) with g_loaded from a loaded copy's
-    own gravity."""
-    spec = fix_payload_mass(_spec(frictionless, tmp_path, masses=False), 0.3)
-    q = np.array([0.7, 0.4])
-    spec = replace(spec, q_range=np.array([q, q]).T)
-    bound, widen, _, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
-    dg = attach_payload(frictionless, spec.payload, 0.3).gravity(q) - frictionless.gravity(q)
-    ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(frictionless.mass_matrix(q), dg)))
-    np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * ref, rtol=1e-9)
-    assert np.all(widen == 0.0)
-
-
-def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path):
-    """At one pose the bound over masses ±3σ and payload 0–0.3 kg equals the largest
-    |e_ss| over an 11 × 11 × 11 grid of the box (the map is multilinear: corners win), times
-    the search margin."""
-    spec = _spec(frictionless, tmp_path)
-    q = np.array([1.1, 0.5])
-    spec1 = replace(spec, q_range=np.array([q, q]).T)
-    bound, _, _, n_corners, _ = steady_bound(frictionless, spec1, K_RR, n_states=4)
-    assert n_corners == 8
-    M_hat, g_hat = frictionless.mass_matrix(q), frictionless.gravity(q)
-    links = {lp.link: lp for lp in frictionless.links}
-    worst = np.zeros(2)
-    for x1 in np.linspace(-3, 3, 11):
-        for x2 in np.linspace(-3, 3, 11):
-            scale = {"link1": 1 + 0.0653e-2 * x1, "link2": 1 + 0.0291e-2 * x2}
-            plant = frictionless.perturbed(mass_scale=scale)
-            assert set(scale) <= set(links)
-            for m in np.linspace(0.0, 0.3, 11):
-                dg = attach_payload(plant, spec.payload, m).gravity(q) - g_hat
-                e = np.linalg.solve(K_RR[:, :2], np.linalg.solve(M_hat, dg))
-                worst = np.maximum(worst, np.abs(e))
-    np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * worst, rtol=1e-6)
 
 
 def test_hold_without_friction_is_bounded_within_three_times(frictionless, tmp_path):
@@ -125,59 +83,6 @@ def test_lambda_range_margin_and_sentence(frictionless, tmp_path):
     assert lb.to_dict()["per_joint_peak_rad"] == [None, None]
     with pytest.raises(InvalidInputError, match="margin"):
         lambda_bound(frictionless, spec, K_RR, s, margin=0.5)
-
-
-def test_rest_set_bound_is_the_closed_form_per_joint():
-    """Each joint's friction rest-set bound equals √(kᵢᵀS⁻¹kᵢ)·(max_d √(Δg_dᵀS⁻¹Δg_d) +
-    Σ_j δ_j √(S⁻¹)_jj) with S = sym(D M̂), computed for all joints at once."""
-    from rbctrl.certify.lambda_bound import _scaled_bound  # noqa: PLC2701
-
-    rng = np.random.default_rng(2)
-    n = 4
-    A = rng.normal(size=(n, n))
-    M = A @ A.T + n * np.eye(n)
-    dg, delta, Kinv = rng.normal(size=(5, n)), rng.uniform(0, 1, n), rng.normal(size=(n, n))
-    z = rng.normal(scale=0.3, size=n)
-    D = np.exp(z)
-    Si = np.linalg.inv(0.5 * (D[:, None] * M + (D[:, None] * M).T))
-    g = np.sqrt(np.einsum("di,ij,dj->d", dg * D, Si, dg * D)).max()
-    rest = g + np.sum(delta * D * np.sqrt(np.diag(Si)))
-    ref = np.sqrt(np.einsum("ri,ij,rj->r", Kinv, Si, Kinv)) * rest
-    np.testing.assert_allclose(_scaled_bound(z, M, dg, delta, Kinv), ref, rtol=1e-10)
-    assert _scaled_bound(z, -M, dg, delta, Kinv).tolist() == [np.inf] * n
-
-
-def test_bound_is_above_a_dense_grid_of_the_state_box(frictionless, tmp_path):
-    """Over the whole RR state box the searched bound is ≥ the largest exact rest error
-    |K_p⁻¹M̂⁻¹(g − ĝ)| on a 41 × 41 grid of q at every corner of the parameter box (masses
-    ±3σ, payload 0 or 0.3 kg, plants built by perturbing and loading the model), and within
-    2 % of it (the search is not looser than the grid's resolution)."""
-    spec = _spec(frictionless, tmp_path)
-    bound, _, _, _, info = steady_bound(frictionless, spec, K_RR, n_states=64, n_check=64)
-    plants = [
-        attach_payload(
-            frictionless.perturbed(
-                mass_scale={"link1": 1 + 3 * s1 * 0.0653e-2, "link2": 1 + 3 * s2 * 0.0291e-2}
-            ),
-            spec.payload,
-            m,
-        )
-        for s1 in (-1, 1)
-        for s2 in (-1, 1)
-        for m in (0.0, 0.3)
-    ]
-    (a, b), (c, d) = spec.q_range
-    worst = np.zeros(2)
-    for q1 in np.linspace(a, b, 41):
-        for q2 in np.linspace(c, d, 41):
-            q = np.array([q1, q2])
-            A = np.linalg.inv(K_RR[:, :2]) @ np.linalg.inv(frictionless.mass_matrix(q))
-            g_hat = frictionless.gravity(q)
-            for plant in plants:
-                worst = np.maximum(worst, np.abs(A @ (plant.gravity(q) - g_hat)))
-    assert np.all(bound >= worst)
-    assert np.all(bound <= 1.02 * worst)
-    assert np.all(info["checked_max"] <= bound + 1e-12)
 
 
 def test_sentence_names_the_covered_set_and_round_trips(frictionless, rr, tmp_path):

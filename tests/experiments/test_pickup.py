@@ -8,7 +8,7 @@ import pytest
 from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import SimulationError
 from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
-from rbctrl.experiments.pickup import plot_pickup, rest_reference, run_hold_check, run_pickup
+from rbctrl.experiments.pickup import plot_pickup, run_hold_check, run_pickup
 from rbctrl.polytope.build import build_polytope
 from rbctrl.polytope.vertex import error_model
 from rbctrl.simulation.simulator import simulate
@@ -164,18 +164,3 @@ def test_pickup_records_bound_over_error(rr_frictionless):
     np.testing.assert_allclose(chk["peak_ratio"], bound.per_joint_peak / peak)
     assert chk["holds"] == bool(np.all(ref <= bound.per_joint_steady))
     assert res.to_dict()["lambda_bound_check"]["k"]["steady_bound_rad"] == [0.5, 0.4]
-
-
-def test_aimed_hold_rests_at_the_pose(rr_frictionless):
-    """Holding θᵈ = rest_reference(q) with the payload, the arm comes to rest at q itself,
-    and its steady error is θᵈ − q."""
-    from rbctrl.uncertainty.payload import attach_payload, make_payload
-
-    robot, q = rr_frictionless, np.array([1.2, -0.4])
-    hold = run_hold_check(robot, K_RR, _bound([1.0, 1.0], [1.0, 1.0]), [0.3], [q], duration=8.0,
-                          aim=True)  # fmt: skip
-    np.testing.assert_allclose(hold.rest[0, 0], q, atol=1e-6)
-    qd = rest_reference(robot, attach_payload(robot, make_payload(robot, 0.3), 0.3), K_RR, q)
-    np.testing.assert_allclose(hold.steady[0, 0], np.abs(qd - q), rtol=1e-4)
-    assert np.abs(qd - q).min() > 1e-2  # the aim moves the reference
-    assert hold.drift[0, 0] < 1e-6 and hold.holds

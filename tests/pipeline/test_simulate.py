@@ -172,8 +172,9 @@ def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
 @pytest.mark.slow
 def test_a_payload_design_adds_the_pick_up_experiment(tmp_path):
     """A design over a payload range gets the pick-up experiment in results.json and the
-    report: per-joint errors before and after the grasp for rbctrl's K and PD, and the
-    grasp makes every controller's largest error grow."""
+    report: per-joint errors before and after the grasp for rbctrl's K and PD, the
+    grasp makes every controller's largest error grow, and the λ bound holds rbctrl's K's
+    steady error holding θ₀ still, with the ratio in the report."""
     from rbctrl.report.experiments import pickup_section
     from rbctrl.uncertainty.payload import payload_spec_path
 
@@ -190,6 +191,9 @@ def test_a_payload_design_adds_the_pick_up_experiment(tmp_path):
         assert max(per[c]["max_error_after_rad"]) > max(per[c]["max_error_before_rad"])
     assert (tmp_path / "sim" / "figures" / "pickup.png").is_file()
     assert pickup_section(sim, tmp_path / "sim") is not None
+    chk = sim.results["pickup"]["lambda_bound_check"]["hinf"]  # the λ bound against a hold
+    assert chk["holds"] and chk["steady_ratio_of_largest"] >= 1.0
+    assert "bound / error" in pickup_section(sim, tmp_path / "sim").html()
     plain = dataclasses_replace_results(sim)
     assert pickup_section(plain, tmp_path / "sim") is None
 
