@@ -111,6 +111,7 @@ def run_hold_check(
     friction: str = "stick_slip",
     saturate: bool = False,
     seed: int = 0,
+    plant=None,
 ) -> HoldCheck:
     """Hold each pose (θᵈ constant) from rest with the payload on from t = 0, the controller
     on the identified model, for ``duration`` [s], and compare the steady error with
@@ -118,6 +119,8 @@ def run_hold_check(
 
     ``aim``: hold θᵈ = :func:`rest_reference` of each pose and mass instead, so that the arm
     comes to rest at the pose itself (e.g. at the bound's worst configurations).
+    ``plant``: the arm that carries the payload (default ``robot``; e.g. one with its link
+    masses at a corner of the declared box), the controller keeping ``robot``'s model.
     """
     ctrl = build_controllers(robot, {"k": K}, saturate)["k"]
     poses = np.atleast_2d(np.asarray(poses, dtype=float))
@@ -126,7 +129,7 @@ def run_hold_check(
     drift = np.empty((len(masses), len(poses)))
     rest = np.empty((len(masses), len(poses), robot.nq))
     for a, m in enumerate(masses):
-        loaded = attach_payload(robot, payload, float(m))
+        loaded = attach_payload(robot if plant is None else plant, payload, float(m))
         for b, q in enumerate(poses):
             qd = rest_reference(robot, loaded, K, q) if aim else q
             run = simulate(
