@@ -105,12 +105,12 @@ def _scaled_bound(z, M, dg, delta, k) -> np.ndarray:
         L = np.linalg.cholesky(S)
     except np.linalg.LinAlgError:
         return np.full(len(k), np.inf)
-    g = np.linalg.solve(L, (dg * D).T)  # (n, draws)
-    Dd = np.linalg.solve(L, np.diag(D * delta))
-    rest = np.linalg.norm(g, axis=0).max() + np.linalg.norm(Dd, axis=0).sum()
-    # One solve per row, as a single-row call makes it: the local search of steady_bound
-    # differentiates this bound numerically, so its rounding is kept row by row.
-    return np.array([np.linalg.norm(np.linalg.solve(L, ki)) * rest for ki in k])
+    nd, n = np.shape(dg)[0], len(D)
+    # ‖x‖_{S⁻¹} = ‖L⁻¹x‖: one solve for Δg's draws, the δ_j e_j and the rows k_i.
+    X = np.linalg.solve(L, np.hstack([(dg * D).T, np.diag(D * delta), k.T]))
+    norms = np.linalg.norm(X, axis=0)
+    rest = norms[:nd].max(initial=0.0) + norms[nd : nd + n].sum()
+    return norms[nd + n :] * rest
 
 
 def _bodies(robot, spec, xi: np.ndarray) -> np.ndarray:
@@ -177,12 +177,11 @@ def steady_bound(
     def at(dq) -> tuple[np.ndarray, np.ndarray]:
         count[0] += 1
         q = robot.integrate(robot.neutral(), dq)
-        Minv = np.linalg.inv(robot.mass_matrix(q))
+        M = robot.mass_matrix(q)
         dg = dPi @ robot.regressor(q, zero, zero).T  # (draws, n) [N·m]
-        exact = np.abs(dg @ (Kp_inv @ Minv).T).max(axis=0)
+        exact = np.abs(np.linalg.solve(M, dg.T).T @ Kp_inv.T).max(axis=0)
         if not has_friction:
             return exact, np.zeros(n)
-        M = np.linalg.inv(Minv)
         tot = _scaled_bound(zn, M, dg, delta, Kp_inv)
         return tot, tot - exact
 
