@@ -221,7 +221,8 @@ def covers_text(robot, spec, k_sigma: float = 3.0, n_corners: int = 0) -> str:
     parameters that move gravity (masses, COMs: corners of their box) and friction."""
     kinds = sorted({p.kind for p in spec.parameters if p.kind in _GRAVITY_KINDS})
     box = (
-        f"{', '.join(kinds)} over their box (normal: +-{k_sigma:g} sigma; {n_corners} corners)"
+        f"the declared {', '.join(kinds)} parameters over their box (normal: +-{k_sigma:g} sigma; "
+        f"{n_corners} corners)"
         if kinds
         else "no gravity parameter declared"
     )

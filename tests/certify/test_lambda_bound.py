@@ -92,7 +92,10 @@ def test_sentence_names_the_covered_set_and_round_trips(frictionless, rr, tmp_pa
     s = sample_error_models(frictionless, spec, 5, 5, seed=3)
     lb = lambda_bound(frictionless, spec, K_RR, s, n_states=16)
     text = error_sentence(lb, gamma=1.5)
-    assert "over rest poses in the state box" in text and "mass over their box" in text
+    assert (
+        "over rest poses in the state box" in text
+        and "declared mass parameters over their box" in text
+    )
     assert "no friction" in text and "no joint-error bound in rad" in text
     back = LambdaBound.from_dict(lb.to_dict())
     np.testing.assert_allclose(back.per_joint_steady, lb.per_joint_steady)
