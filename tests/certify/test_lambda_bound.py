@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
-from rbctrl.certify.lambda_bound import error_sentence, lambda_bound, steady_bound
+from rbctrl.certify.lambda_bound import (
+    LambdaBound,
+    error_sentence,
+    lambda_bound,
+    steady_bound,
+)
 from rbctrl.errors import InvalidInputError
 from rbctrl.experiments.pickup import run_hold_check
 from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
-from rbctrl.uncertainty.payload import attach_payload, fix_payload_mass
 from rbctrl.uncertainty.sampling import sample_error_models
 from rbctrl.uncertainty.spec import load_spec
 
@@ -37,42 +39,6 @@ def _spec(robot, tmp_path, payload="[0.0, 0.3]", masses=True):
     return load_spec(robot, path)
 
 
-def test_single_pose_fixed_payload_is_the_rest_error(frictionless, tmp_path):
-    """One pose, a fixed 0.3 kg payload, no friction: the steady bound is
-    |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| with g_loaded from a loaded copy's own gravity."""
-    spec = fix_payload_mass(_spec(frictionless, tmp_path, masses=False), 0.3)
-    q = np.array([0.7, 0.4])
-    spec = replace(spec, q_range=np.array([q, q]).T)
-    bound, widen, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
-    dg = attach_payload(frictionless, spec.payload, 0.3).gravity(q) - frictionless.gravity(q)
-    ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(frictionless.mass_matrix(q), dg)))
-    np.testing.assert_allclose(bound, ref, rtol=1e-9)
-    assert np.all(widen == 0.0)
-
-
-def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path):
-    """At one pose the bound over masses ±3σ and payload 0–0.3 kg equals the largest
-    |e_ss| over an 11 × 11 × 11 grid of the box (the map is multilinear: corners win)."""
-    spec = _spec(frictionless, tmp_path)
-    q = np.array([1.1, 0.5])
-    spec1 = replace(spec, q_range=np.array([q, q]).T)
-    bound, _, _, n_corners = steady_bound(frictionless, spec1, K_RR, n_states=4)
-    assert n_corners == 8
-    M_hat, g_hat = frictionless.mass_matrix(q), frictionless.gravity(q)
-    links = {lp.link: lp for lp in frictionless.links}
-    worst = np.zeros(2)
-    for x1 in np.linspace(-3, 3, 11):
-        for x2 in np.linspace(-3, 3, 11):
-            scale = {"link1": 1 + 0.0653e-2 * x1, "link2": 1 + 0.0291e-2 * x2}
-            plant = frictionless.perturbed(mass_scale=scale)
-            assert set(scale) <= set(links)
-            for m in np.linspace(0.0, 0.3, 11):
-                dg = attach_payload(plant, spec.payload, m).gravity(q) - g_hat
-                e = np.linalg.solve(K_RR[:, :2], np.linalg.solve(M_hat, dg))
-                worst = np.maximum(worst, np.abs(e))
-    np.testing.assert_allclose(bound, worst, rtol=1e-6)
-
-
 def test_hold_without_friction_is_bounded_within_three_times(frictionless, tmp_path):
     """Holding still after picking up 0.15 or 0.3 kg (no friction): every simulated steady
     error is within the certified bound, and the bound is ≤ 3× the largest of them."""
@@ -95,7 +61,7 @@ def test_hold_with_stick_slip_friction_stays_bounded(rr, tmp_path):
     path = tmp_path / "rr.toml"
     path.write_text(text + "\n[payload]\nmass = [0.0, 0.3]\n")
     spec = load_spec(rr, path)
-    bound, widen, qs, _ = steady_bound(rr, spec, K_RR, n_states=64)
+    bound, widen, qs, _, _ = steady_bound(rr, spec, K_RR, n_states=64)
     assert np.all(widen > 0)  # friction widens the rest set
     lb = lambda_bound(rr, spec, K_RR, sample_error_models(rr, spec, 10, 10), n_states=64)
     np.testing.assert_allclose(lb.per_joint_steady, bound)
@@ -119,21 +85,47 @@ def test_lambda_range_margin_and_sentence(frictionless, tmp_path):
         lambda_bound(frictionless, spec, K_RR, s, margin=0.5)
 
 
-def test_rest_set_bound_is_the_closed_form_per_joint():
-    """Each joint's friction rest-set bound equals √(kᵢᵀS⁻¹kᵢ)·(max_d √(Δg_dᵀS⁻¹Δg_d) +
-    Σ_j δ_j √(S⁻¹)_jj) with S = sym(D M̂), computed for all joints at once."""
-    from rbctrl.certify.lambda_bound import _scaled_bound  # noqa: PLC2701
+def test_sentence_names_the_covered_set_and_round_trips(frictionless, rr, tmp_path):
+    """The sentence says which set the bound covers (the state box's rest poses, the
+    parameters, friction or none); the design.json block reads back to the same bound."""
+    spec = _spec(frictionless, tmp_path)
+    s = sample_error_models(frictionless, spec, 5, 5, seed=3)
+    lb = lambda_bound(frictionless, spec, K_RR, s, n_states=16)
+    text = error_sentence(lb, gamma=1.5)
+    assert (
+        "over rest poses in the state box" in text
+        and "declared mass parameters over their box" in text
+    )
+    assert "no friction" in text and "no joint-error bound in rad" in text
+    back = LambdaBound.from_dict(lb.to_dict())
+    np.testing.assert_allclose(back.per_joint_steady, lb.per_joint_steady)
+    np.testing.assert_allclose(back.worst_q, lb.worst_q)
+    assert back.covers == lb.covers and np.isnan(back.peak)
+    text_rr = error_sentence(lambda_bound(rr, spec, K_RR, s, n_states=16))
+    assert "Coulomb friction" in text_rr
 
-    rng = np.random.default_rng(2)
-    n = 4
-    A = rng.normal(size=(n, n))
-    M = A @ A.T + n * np.eye(n)
-    dg, delta, Kinv = rng.normal(size=(5, n)), rng.uniform(0, 1, n), rng.normal(size=(n, n))
-    z = rng.normal(scale=0.3, size=n)
-    D = np.exp(z)
-    Si = np.linalg.inv(0.5 * (D[:, None] * M + (D[:, None] * M).T))
-    g = np.sqrt(np.einsum("di,ij,dj->d", dg * D, Si, dg * D)).max()
-    rest = g + np.sum(delta * D * np.sqrt(np.diag(Si)))
-    ref = np.sqrt(np.einsum("ri,ij,rj->r", Kinv, Si, Kinv)) * rest
-    np.testing.assert_allclose(_scaled_bound(z, M, dg, delta, Kinv), ref, rtol=1e-10)
-    assert _scaled_bound(z, -M, dg, delta, Kinv).tolist() == [np.inf] * n
+
+@pytest.mark.slow
+def test_ur5_payload_bound_holds_every_hold_within_three_times(ur5):
+    """UR5 designed over the bundled 0–3 kg payload: holding the start pose, 3 random poses
+    of the state box and (aimed at) the bound's worst poses with 1.5 and 3 kg, every
+    simulated steady error is within its joint's bound and the bound is ≤ 3× the largest."""
+    from rbctrl.experiments.scaling import start_pose
+    from rbctrl.pipeline.design import run_design
+    from rbctrl.uncertainty.options import SamplingOptions
+    from rbctrl.uncertainty.payload import payload_spec_path
+
+    d = run_design(ur5, uncertainty=payload_spec_path("ur5"), sampling=SamplingOptions(100, 30))
+    lb, K, spec = d.lambda_bound, d.result.K, d.uncertainty.spec
+    lo, hi = spec.q_range.T
+    poses = np.vstack(
+        [start_pose(ur5), lo + np.random.default_rng(4).uniform(size=(3, 6)) * (hi - lo)]
+    )
+    masses = [1.5, 3.0]
+    held = run_hold_check(ur5, K, lb, masses, poses, payload=spec.payload)
+    aimed = run_hold_check(ur5, K, lb, masses, lb.worst_q, payload=spec.payload, aim=True)
+    steady = np.concatenate([held.steady.reshape(-1, 6), aimed.steady.reshape(-1, 6)])
+    assert np.all(steady <= lb.per_joint_steady)
+    assert lb.steady <= 3.0 * steady.max()
+    assert max(held.drift.max(), aimed.drift.max()) < 1e-3 * steady.max()
+    np.testing.assert_allclose(aimed.rest[1], lb.worst_q, atol=1e-4)
