@@ -39,9 +39,14 @@ if TYPE_CHECKING:
     from rbctrl.certify.lambda_bound import DEFAULT_MARGIN as DEFAULT_MARGIN
     from rbctrl.certify.lambda_bound import MAX_CORNERS as MAX_CORNERS
     from rbctrl.certify.lambda_bound import PEAK_MAX_JOINTS as PEAK_MAX_JOINTS
+    from rbctrl.certify.lambda_bound import SEARCH_MARGIN as SEARCH_MARGIN
     from rbctrl.certify.lambda_bound import LambdaBound as LambdaBound
+    from rbctrl.certify.lambda_bound import covers_text as covers_text
     from rbctrl.certify.lambda_bound import error_sentence as error_sentence
     from rbctrl.certify.lambda_bound import steady_bound as steady_bound
+    from rbctrl.certify.lambda_steady import DEFAULT_CHECK as DEFAULT_CHECK
+    from rbctrl.certify.lambda_steady import DEFAULT_STARTS as DEFAULT_STARTS
+    from rbctrl.certify.lambda_steady import DEFAULT_STATES as DEFAULT_STATES
     from rbctrl.certify.sampled_data import NYQUIST_FRACTION as NYQUIST_FRACTION
     from rbctrl.certify.sampled_data import SampledDataCheck as SampledDataCheck
     from rbctrl.certify.sampled_data import SampledDataWarning as SampledDataWarning
@@ -76,9 +81,12 @@ __all__ = [
     "COVERAGE_DRAWS",
     "Certificate",
     "DEFAULT_BETA",
+    "DEFAULT_CHECK",
     "DEFAULT_K_SIGMA",
     "DEFAULT_MARGIN",
     "DEFAULT_PLANTS",
+    "DEFAULT_STARTS",
+    "DEFAULT_STATES",
     "DesignChecks",
     "GRID_STATES",
     "LambdaBound",
@@ -92,6 +100,7 @@ __all__ = [
     "SEARCH_BAND",
     "SEARCH_CAP",
     "SEARCH_ITER",
+    "SEARCH_MARGIN",
     "SEARCH_TOP",
     "SampleCheck",
     "SampledCertificate",
@@ -103,6 +112,7 @@ __all__ = [
     "check_sampled_data",
     "check_samples",
     "coverage_interval",
+    "covers_text",
     "decision_variables",
     "dhinf_norm",
     "dhinf_norm_sweep",
@@ -138,9 +148,12 @@ __getattr__, __dir__ = lazy_exports(
         "COVERAGE_DRAWS": "checks",
         "Certificate": "certificate",
         "DEFAULT_BETA": "certificates",
+        "DEFAULT_CHECK": "lambda_steady",
         "DEFAULT_K_SIGMA": "worstcase",
         "DEFAULT_MARGIN": "lambda_bound",
         "DEFAULT_PLANTS": "samples",
+        "DEFAULT_STARTS": "lambda_steady",
+        "DEFAULT_STATES": "lambda_steady",
         "DesignChecks": "checks",
         "GRID_STATES": "samples",
         "LambdaBound": "lambda_bound",
@@ -154,6 +167,7 @@ __getattr__, __dir__ = lazy_exports(
         "SEARCH_BAND": "samples",
         "SEARCH_CAP": "samples",
         "SEARCH_ITER": "state_search",
+        "SEARCH_MARGIN": "lambda_bound",
         "SEARCH_TOP": "samples",
         "SampleCheck": "samples",
         "SampledCertificate": "certificates",
@@ -165,6 +179,7 @@ __getattr__, __dir__ = lazy_exports(
         "check_sampled_data": "sampled_data",
         "check_samples": "samples",
         "coverage_interval": "certificates",
+        "covers_text": "lambda_bound",
         "decision_variables": "certificates",
         "dhinf_norm": "sampled_data",
         "dhinf_norm_sweep": "sampled_data",
@@ -196,6 +211,7 @@ __getattr__, __dir__ = lazy_exports(
         "checks",
         "invariant_ellipsoid",
         "lambda_bound",
+        "lambda_steady",
         "sampled_data",
         "samples",
         "state_search",

@@ -22,6 +22,10 @@ if TYPE_CHECKING:
     from rbctrl.experiments.claims import judge as judge
     from rbctrl.experiments.claims import left_range as left_range
     from rbctrl.experiments.dask_cluster import dask_executor as dask_executor
+    from rbctrl.experiments.hold import HOLD_DURATION as HOLD_DURATION
+    from rbctrl.experiments.hold import HoldCheck as HoldCheck
+    from rbctrl.experiments.hold import rest_reference as rest_reference
+    from rbctrl.experiments.hold import run_hold_check as run_hold_check
     from rbctrl.experiments.metrics import Dispersion as Dispersion
     from rbctrl.experiments.metrics import Metrics as Metrics
     from rbctrl.experiments.metrics import compute_metrics as compute_metrics
@@ -34,11 +38,9 @@ if TYPE_CHECKING:
     from rbctrl.experiments.options import ExperimentOptions as ExperimentOptions
     from rbctrl.experiments.payload_sweep import PayloadSweep as PayloadSweep
     from rbctrl.experiments.payload_sweep import plot_payload_sweep as plot_payload_sweep
-    from rbctrl.experiments.pickup import HoldCheck as HoldCheck
     from rbctrl.experiments.pickup import PickupResult as PickupResult
     from rbctrl.experiments.pickup import bound_ratios as bound_ratios
     from rbctrl.experiments.pickup import plot_pickup as plot_pickup
-    from rbctrl.experiments.pickup import run_hold_check as run_hold_check
     from rbctrl.experiments.pickup import run_pickup as run_pickup
     from rbctrl.experiments.scaling import ACCEL_BUDGET as ACCEL_BUDGET
     from rbctrl.experiments.scaling import CIRCLE_CANDIDATES as CIRCLE_CANDIDATES
@@ -79,6 +81,7 @@ __all__ = [
     "ExperimentOptions",
     "ExperimentResult",
     "HEADLINES",
+    "HOLD_DURATION",
     "HoldCheck",
     "LIMIT_MARGIN",
     "MAX_ERROR",
@@ -105,6 +108,7 @@ __all__ = [
     "overshoot",
     "plot_payload_sweep",
     "plot_pickup",
+    "rest_reference",
     "run_campaign",
     "run_circle",
     "run_disturbance",
@@ -139,7 +143,8 @@ __getattr__, __dir__ = lazy_exports(
         "ExperimentOptions": "options",
         "ExperimentResult": "scenarios",
         "HEADLINES": "summary",
-        "HoldCheck": "pickup",
+        "HOLD_DURATION": "hold",
+        "HoldCheck": "hold",
         "LIMIT_MARGIN": "scaling",
         "MAX_ERROR": "claims",
         "Metrics": "metrics",
@@ -165,10 +170,11 @@ __getattr__, __dir__ = lazy_exports(
         "overshoot": "metrics",
         "plot_payload_sweep": "payload_sweep",
         "plot_pickup": "pickup",
+        "rest_reference": "hold",
         "run_campaign": "campaign",
         "run_circle": "scenarios",
         "run_disturbance": "scenarios",
-        "run_hold_check": "pickup",
+        "run_hold_check": "hold",
         "run_monte_carlo": "montecarlo",
         "run_pickup": "pickup",
         "run_step": "scenarios",
@@ -187,6 +193,7 @@ __getattr__, __dir__ = lazy_exports(
         "campaign",
         "claims",
         "dask_cluster",
+        "hold",
         "metrics",
         "montecarlo",
         "options",
