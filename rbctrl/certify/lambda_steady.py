@@ -31,6 +31,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+import pinocchio as pin
 from scipy.optimize import minimize
 
 from rbctrl.errors import UncertaintyError
@@ -95,24 +96,6 @@ def _coulomb_max(robot, spec, k_sigma: float) -> np.ndarray:
     return out
 
 
-def _scaled_bound(z, M, dg, delta, k) -> np.ndarray:
-    """|k_iᵀa| over the friction rest set with the multiplier D = diag(e^z) (module
-    docstring), for each row k_i of ``k`` (the S-norm terms of the rest set are shared)."""
-    D = np.exp(z)
-    S = 0.5 * (D[:, None] * M + (D[:, None] * M).T)
-    k = np.atleast_2d(k)
-    try:
-        L = np.linalg.cholesky(S)
-    except np.linalg.LinAlgError:
-        return np.full(len(k), np.inf)
-    nd, n = np.shape(dg)[0], len(D)
-    # ‖x‖_{S⁻¹} = ‖L⁻¹x‖: one solve for Δg's draws, the δ_j e_j and the rows k_i.
-    X = np.linalg.solve(L, np.hstack([(dg * D).T, np.diag(D * delta), k.T]))
-    norms = np.linalg.norm(X, axis=0)
-    rest = norms[:nd].max(initial=0.0) + norms[nd : nd + n].sum()
-    return norms[nd + n :] * rest
-
-
 def _bodies(robot, spec, xi: np.ndarray) -> np.ndarray:
     """Body parameters at each row of ξ; rows with no physical body (a mass ≤ 0 at ±k_σ of
     a wide σ) are left out, as they are no plant."""
@@ -129,13 +112,47 @@ def _bodies(robot, spec, xi: np.ndarray) -> np.ndarray:
         return np.concatenate(rows) if rows else np.zeros((0, robot.nv, 10))
 
 
-def _refine(f, i: int, start: np.ndarray, lo, hi, maxiter: int) -> np.ndarray:
-    """Local maximum of joint i's bound f(dq)[i] over the box from ``start`` (L-BFGS-B)."""
+def _refine(fg, f, i: int, start: np.ndarray, lo, hi, maxiter: int) -> np.ndarray:
+    """Local maximum of joint i's bound f(dq)[i] over the box from ``start`` (L-BFGS-B on
+    ``fg``: −f_i and its gradient)."""
     res = minimize(
-        lambda z: -f(z)[i], start, method="L-BFGS-B", bounds=list(zip(lo, hi)),
+        fg, start, jac=True, method="L-BFGS-B", bounds=list(zip(lo, hi)),
         options={"maxiter": maxiter},
     )  # fmt: skip
     return res.x if -res.fun > f(start)[i] else start
+
+
+def _gravity_terms(robot, dqs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """M(q) (m, n, n) [kg·m²] and the gravity regressor Y(q, 0, 0) (m, n, 10·n) at the
+    states q = neutral ⊕ dq of each row of ``dqs`` (checked once, here)."""
+    qs = robot.integrate_many(robot.neutral(), dqs)
+    model, data = robot.model, robot.data
+    zero = np.zeros(robot.nv)
+    M = np.empty((len(qs), robot.nv, robot.nv))
+    Y = np.empty((len(qs), robot.nv, 10 * robot.nv))
+    for k, q in enumerate(qs):
+        Mk = pin.crba(model, data, q)
+        M[k] = np.triu(Mk) + np.triu(Mk, 1).T
+        Y[k] = pin.computeJointTorqueRegressor(model, data, q, zero, zero)
+    return M, Y
+
+
+def _rest_set_bound(M, dg, delta, k) -> np.ndarray:
+    """|k_iᵀa| over the friction rest set with D = I (module docstring) at each state:
+    M (m, n, n), Δg (m, n, draws), δ (n,), rows k_i of ``k`` (n, n); shape (m, n)."""
+    m, n, nd = dg.shape
+    try:
+        L = np.linalg.cholesky(M)
+    except np.linalg.LinAlgError:
+        return np.full((m, n), np.inf)
+    # ‖x‖_{S⁻¹} = ‖L⁻¹x‖: one solve for Δg's draws, the δ_j e_j and the rows k_i.
+    rhs = np.concatenate(
+        [dg, np.broadcast_to(np.diag(delta), (m, n, n)), np.broadcast_to(k.T, (m, n, n))],
+        axis=2,
+    )
+    norms = np.linalg.norm(np.linalg.solve(L, rhs), axis=1)
+    rest = norms[:, :nd].max(axis=1, initial=0.0) + norms[:, nd : nd + n].sum(axis=1)
+    return norms[:, nd + n :] * rest[:, None]
 
 
 def steady_bound(
@@ -169,45 +186,62 @@ def steady_bound(
     coulomb = np.asarray(robot.coulomb, dtype=float)
     has_friction = bool(np.any(coulomb > 0) or np.any(_coulomb_max(robot, spec, k_sigma) > 0))
     delta = np.maximum(_coulomb_max(robot, spec, k_sigma) - coulomb, 0.0)
-    zero = np.zeros(n)
     Kp_inv = np.linalg.inv(Kp)
-    zn = np.zeros(n)  # D = I (scaled D did not tighten the RR arm's bound)
     count = [0]
 
-    def at(dq) -> tuple[np.ndarray, np.ndarray]:
-        count[0] += 1
-        q = robot.integrate(robot.neutral(), dq)
-        M = robot.mass_matrix(q)
-        dg = dPi @ robot.regressor(q, zero, zero).T  # (draws, n) [N·m]
-        exact = np.abs(np.linalg.solve(M, dg.T).T @ Kp_inv.T).max(axis=0)
+    def values(dqs) -> tuple[np.ndarray, np.ndarray]:
+        """Bound and friction widening at each row of ``dqs`` (m, n), as one batch."""
+        dqs = np.atleast_2d(dqs)
+        count[0] += len(dqs)
+        M, Yg = _gravity_terms(robot, dqs)
+        dg = np.einsum("dp,mnp->mnd", dPi, Yg)  # (m, n, draws) [N·m]
+        exact = np.abs(np.einsum("in,mnd->mid", Kp_inv, np.linalg.solve(M, dg))).max(axis=2)
         if not has_friction:
-            return exact, np.zeros(n)
-        tot = _scaled_bound(zn, M, dg, delta, Kp_inv)
+            return exact, np.zeros_like(exact)
+        tot = _rest_set_bound(M, dg, delta, Kp_inv)  # D = I (scaled D did not tighten RR)
         return tot, tot - exact
 
     def value(dq) -> np.ndarray:
-        return at(dq)[0]
+        return values(dq)[0][0]
+
+    def negative_and_gradient(i: int):
+        """−bound_i and its forward-difference gradient, the n + 1 states as one batch
+        (steps as scipy's default: √ε·max(1, |z|), reversed at an upper bound)."""
+
+        def f(z):
+            h = 1.4901161193847656e-08 * np.maximum(1.0, np.abs(z))
+            h = np.where(z + h > hi, -h, h)
+            pts = np.vstack([z, z + np.diag(h)])
+            v = values(pts)[0][:, i]
+            return -v[0], -(v[1:] - v[0]) / h
+
+        return f
 
     lo, hi = spec.q_range[:, 0], spec.q_range[:, 1]
     rng = np.random.default_rng([seed, 21])
     dqs = lo + rng.uniform(size=(int(n_states), n)) * (hi - lo)
-    vals = np.array([value(dq) for dq in dqs])
+    vals = np.concatenate([values(c)[0] for c in np.array_split(dqs, max(len(dqs) // 256, 1))])
     worst = np.empty((n, n))
     for i in range(n):
         best, best_v = dqs[int(np.argmax(vals[:, i]))], -np.inf
         for k in np.argsort(vals[:, i])[::-1][: max(int(n_starts), 1)]:
-            x = _refine(value, i, dqs[k], lo, hi, 100)
+            x = _refine(negative_and_gradient(i), value, i, dqs[k], lo, hi, 100)
             if (v := value(x)[i]) > best_v:
                 best, best_v = x, v
         worst[i] = best
     fresh = lo + rng.uniform(size=(int(n_check), n)) * (hi - lo)
-    checked = np.array([value(dq) for dq in fresh]).reshape(-1, n)
+    checked = (
+        np.concatenate([values(c)[0] for c in np.array_split(fresh, max(len(fresh) // 256, 1))])
+        if len(fresh)
+        else np.zeros((0, n))
+    )
     bound, fr_share = np.empty(n), np.empty(n)
     for i in range(n):
         if len(checked) and checked[:, i].max() > value(worst[i])[i]:
-            worst[i] = _refine(value, i, fresh[int(np.argmax(checked[:, i]))], lo, hi, 100)
-        tot, fr = at(worst[i])
-        bound[i], fr_share[i] = (1 + SEARCH_MARGIN) * tot[i], fr[i]
+            start = fresh[int(np.argmax(checked[:, i]))]
+            worst[i] = _refine(negative_and_gradient(i), value, i, start, lo, hi, 100)
+        tot, fr = values(worst[i])
+        bound[i], fr_share[i] = (1 + SEARCH_MARGIN) * tot[0, i], fr[0, i]
     qs = np.array([robot.integrate(robot.neutral(), w) for w in worst])
     info = {
         "checked_max": checked.max(axis=0) if len(checked) else np.zeros(n),

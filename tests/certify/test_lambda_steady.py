@@ -106,20 +106,21 @@ def test_bound_is_above_a_dense_grid_of_the_state_box(frictionless, tmp_path):
 
 
 def test_rest_set_bound_is_the_closed_form_per_joint():
-    """Each joint's friction rest-set bound equals √(kᵢᵀS⁻¹kᵢ)·(max_d √(Δg_dᵀS⁻¹Δg_d) +
-    Σ_j δ_j √(S⁻¹)_jj) with S = sym(D M̂), computed for all joints at once."""
-    from rbctrl.certify.lambda_steady import _scaled_bound  # noqa: PLC2701
+    """At each state of a batch, each joint's friction rest-set bound equals
+    √(kᵢᵀM̂⁻¹kᵢ)·(max_d √(Δg_dᵀM̂⁻¹Δg_d) + Σ_j δ_j √(M̂⁻¹)_jj) (D = I), and a matrix
+    that is not positive definite gives an infinite bound."""
+    from rbctrl.certify.lambda_steady import _rest_set_bound  # noqa: PLC2701
 
     rng = np.random.default_rng(2)
-    n = 4
-    A = rng.normal(size=(n, n))
-    M = A @ A.T + n * np.eye(n)
-    dg, delta, Kinv = rng.normal(size=(5, n)), rng.uniform(0, 1, n), rng.normal(size=(n, n))
-    z = rng.normal(scale=0.3, size=n)
-    D = np.exp(z)
-    Si = np.linalg.inv(0.5 * (D[:, None] * M + (D[:, None] * M).T))
-    g = np.sqrt(np.einsum("di,ij,dj->d", dg * D, Si, dg * D)).max()
-    rest = g + np.sum(delta * D * np.sqrt(np.diag(Si)))
-    ref = np.sqrt(np.einsum("ri,ij,rj->r", Kinv, Si, Kinv)) * rest
-    np.testing.assert_allclose(_scaled_bound(z, M, dg, delta, Kinv), ref, rtol=1e-10)
-    assert _scaled_bound(z, -M, dg, delta, Kinv).tolist() == [np.inf] * n
+    n, m = 4, 3
+    A = rng.normal(size=(m, n, n))
+    M = A @ A.transpose(0, 2, 1) + n * np.eye(n)
+    dg, delta, Kinv = rng.normal(size=(m, n, 5)), rng.uniform(0, 1, n), rng.normal(size=(n, n))
+    got = _rest_set_bound(M, dg, delta, Kinv)
+    for k in range(m):
+        Si = np.linalg.inv(M[k])
+        g = np.sqrt(np.einsum("id,ij,jd->d", dg[k], Si, dg[k])).max()
+        rest = g + np.sum(delta * np.sqrt(np.diag(Si)))
+        ref = np.sqrt(np.einsum("ri,ij,rj->r", Kinv, Si, Kinv)) * rest
+        np.testing.assert_allclose(got[k], ref, rtol=1e-10)
+    assert np.all(np.isinf(_rest_set_bound(-M, dg, delta, Kinv)))
