@@ -40,6 +40,7 @@ from rbctrl.certify.samples import (
 from rbctrl.certify.state_search import state_search
 from rbctrl.certify.worstcase import WorstCase, worst_case
 from rbctrl.core.progress import Progress
+from rbctrl.core.threads import single_blas_thread
 from rbctrl.uncertainty.paired import paired_error_models
 from rbctrl.uncertainty.sampling import sample_error_models
 
@@ -146,6 +147,7 @@ class DesignChecks:
         }
 
 
+@single_blas_thread
 def fresh_plant_check(
     robot, spec, result, *, seed: int = 0, n_plants: int = DEFAULT_PLANTS, progress=None
 ) -> SampleCheck:
@@ -168,6 +170,7 @@ def fresh_plant_check(
     )
 
 
+@single_blas_thread
 def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> tuple[float, int]:
     """Share of ``count`` independent (parameter draw, state) pairs inside ``uset``.
 
@@ -182,6 +185,7 @@ def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> t
     return float(uset.frame.contains(pts).mean()), len(pts)
 
 
+@single_blas_thread
 def run_checks(
     robot,
     spec,

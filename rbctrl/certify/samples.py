@@ -91,13 +91,36 @@ def _crosses(Acl: np.ndarray, B1: np.ndarray, CtC: np.ndarray, g: float) -> np.n
 
 
 def _lower_bounds(Acl, B1, Ccl, ev) -> np.ndarray:
-    """Per plant, max σ̄(G(jω)) over ω ∈ {0} ∪ |λ(A_cl)| (part of the start of :func:`hinf_norm`)."""
+    """Per plant, max σ̄(G(jω)) over ω ∈ {0} ∪ |λ(A_cl)| (part of the start of :func:`hinf_norm`).
+
+    A_cl = [[0, I], [−ηK_p, −ηK_d]] and B1 = [0; φ] (the error models of this module), so
+    G(s) = (C_1 + sC_2)X(s) with X = (s²I + sηK_d + ηK_p)⁻¹φ, an n×n solve instead of a
+    2n×2n one, and σ̄(G)² = λ_max(XᴴQ(ω)X), Q(ω) = (C_1 + jωC_2)ᴴ(C_1 + jωC_2). Each
+    conjugate pair of λ gives one ω (the same |λ|).
+    """
     P, N = Acl.shape[:2]
-    w = np.concatenate([np.zeros((P, 1)), np.abs(ev)], axis=1)  # (P, F)
-    M = 1j * w[:, :, None, None] * np.eye(N) - Acl[:, None]
-    X = np.linalg.solve(M, np.broadcast_to(B1[:, None], (P, w.shape[1], *B1.shape[1:])))
-    G = Ccl @ X
-    return np.linalg.svd(G, compute_uv=False)[..., 0].max(axis=1)
+    n = N // 2
+    # one ω per conjugate pair (eigvals returns them as exact conjugates), padded with 0
+    keep = ev.imag >= 0
+    cnt = keep.sum(axis=1)
+    F = int(cnt.max()) + 1
+    w = np.zeros((P, F))
+    rows, cols = np.nonzero(keep)
+    slot = np.arange(len(rows)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    w[rows, slot + 1] = np.abs(ev[rows, cols])
+    s = 1j * w
+    Kp, Kd = -Acl[:, n:, :n], -Acl[:, n:, n:]  # ηK_p, ηK_d
+    L = (s * s)[:, :, None, None] * np.eye(n) + s[:, :, None, None] * Kd[:, None] + Kp[:, None]
+    X = np.linalg.solve(L, np.broadcast_to(B1[:, None, n:], (P, F, n, B1.shape[2])))
+    C1, C2 = Ccl[:, :n], Ccl[:, n:]
+    Q = (
+        C1.T @ C1
+        + (w * w)[:, :, None, None] * (C2.T @ C2)
+        + 1j * w[:, :, None, None] * (C1.T @ C2 - C2.T @ C1)
+    )
+    gram = np.swapaxes(X.conj(), -1, -2) @ Q @ X
+    top = np.linalg.eigvalsh(gram)[..., -1]
+    return np.sqrt(np.maximum(top, 0.0)).max(axis=1)
 
 
 def check_samples(
@@ -136,31 +159,54 @@ def check_samples(
         )
     if eta.shape[0] == 0:
         return SampleCheck(0, 0.0, 0.0, 0.0, -np.inf)
-    return _decide(K, gamma, eta, phi, weights, progress, chunk)[0]
+    return _decide(K, gamma, eta, phi, weights, progress, chunk).summary
 
 
-def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250):
-    """:func:`check_samples` on N ≥ 1 checked models: (its SampleCheck, per-model stable
-    (N,), per-model within γ(1 + 1e-4) (N,))."""
+def _closed_loops(K, eta, phi, weights):
+    """A − BK (N, 2n, 2n), B1 (N, 2n, n) of every model, C − DK and (C − DK)ᵀ(C − DK)."""
     N, n = eta.shape[:2]
     K = np.asarray(K, dtype=float)
     C, D = weights.matrices(n)
     Ccl = C - D @ K
-    CtC = Ccl.T @ Ccl
     Acl = np.zeros((N, 2 * n, 2 * n))
     Acl[:, :n, n:] = np.eye(n)
     Acl[:, n:, :] = -(eta @ K)  # A − BK with B = [0; η]
     B1 = np.concatenate([np.zeros((N, n, n)), phi], axis=1)
+    return Acl, B1, Ccl, Ccl.T @ Ccl
+
+
+@dataclass(frozen=True)
+class _Decided:
+    """What :func:`_decide` found per model: stable, within γ(1 + 1e-4), the lower bound
+    σ̄(G(jω)), ω ∈ {0} ∪ |λ(A_cl)| (−inf where unstable), and the exact norms computed."""
+
+    summary: SampleCheck
+    stable: np.ndarray
+    within: np.ndarray
+    lower: np.ndarray
+    exact: dict
+
+
+def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250) -> _Decided:
+    """:func:`check_samples` on N ≥ 1 checked models, with its per-model findings.
+
+    One eigenvalue call per chunk gives stability and the frequencies of the lower bounds.
+    With every model stable, the worst norm ν comes first (module docstring of
+    :func:`check_samples`): every model then has ‖T‖∞ < ν(1 + 1e-7), so when
+    ν(1 + 1e-7) ≤ γ(1 + 1e-4) all are within γ without a Hamiltonian test at γ; otherwise
+    (or with an unstable model) each stable model gets that test, as in :func:`hinf_norm`.
+    """
+    N, n = eta.shape[:2]
+    Acl, B1, Ccl, CtC = _closed_loops(K, eta, phi, weights)
     level = float(gamma) * (1 + 1e-4)
     stable = np.zeros(N, dtype=bool)
-    within = np.zeros(N, dtype=bool)
     lower = np.full(N, -np.inf)
     maxre = -np.inf
     exact: dict[int, float] = {}
 
     def norm(i: int) -> float:
         if i not in exact:
-            exact[i] = hinf_norm(Acl[i], B1[i], Ccl, np.zeros((C.shape[0], n)))
+            exact[i] = hinf_norm(Acl[i], B1[i], Ccl, np.zeros((Ccl.shape[0], n)))
         return exact[i]
 
     for lo in range(0, N, max(1, int(chunk))):
@@ -171,13 +217,10 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250):
         stable[sl] = st
         idx = np.arange(sl.start, sl.stop)[st]
         if len(idx):
-            fails = _crosses(Acl[idx], B1[idx], CtC, level)
-            within[idx[~fails]] = True
-            for i in idx[fails]:  # the test at γ(1 + 1e-4) is undecided: the norm decides
-                within[i] = norm(int(i)) <= level
             lower[idx] = _lower_bounds(Acl[idx], B1[idx], Ccl, ev[st])
         if progress is not None:
             progress(sl.stop, N)
+    within = np.zeros(N, dtype=bool)
     if not stable.all():
         worst = float("inf")
     else:
@@ -190,6 +233,15 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250):
                 j = int(cand[np.argmax(lower[cand])])
                 worst = max(worst, norm(j))
                 cand = cand[cand != j]
+        if worst * (1 + 1e-7) <= level:  # every model is below the worst norm found
+            within[:] = True
+    if not within.all():
+        idx = np.flatnonzero(stable)
+        if len(idx):
+            fails = _crosses(Acl[idx], B1[idx], CtC, level)
+            within[idx[~fails]] = True
+            for i in idx[fails]:  # the test at γ(1 + 1e-4) is undecided: the norm decides
+                within[i] = norm(int(i)) <= level
     summary = SampleCheck(
         n=N,
         stable_fraction=float(stable.mean()),
@@ -197,7 +249,7 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250):
         worst_norm=float(worst),
         max_real_pole=maxre,
     )
-    return summary, stable, within
+    return _Decided(summary, stable, within, lower, exact)
 
 
 def independent_models(sample, robot, spec, count: int, seed: int, *, batch: int = 100):
@@ -259,21 +311,24 @@ def check_plants(
 
     # One pass over the N·S models (state-major): the per-model decisions of
     # check_samples, each draw stable / within γ when it is at all its S states.
-    full, st, wi = _decide(K, gamma, samples.eta, samples.phi, weights, bar, chunk=N)
-    stable = st.reshape(S, N).all(axis=0)
-    within = (wi & st).reshape(S, N).all(axis=0)
+    found = _decide(K, gamma, samples.eta, samples.phi, weights, bar, chunk=N)
+    full = found.summary
+    stable = found.stable.reshape(S, N).all(axis=0)
+    within = (found.within & found.stable).reshape(S, N).all(axis=0)
     worst = float(full.worst_norm)
     searched = evaluations = 0
     if search is not None and stable.all():
         level = float(gamma) * (1 + 1e-4)
-        reach, lower, state = plant_screen(K, (1.0 - float(band)) * float(gamma), samples, weights)
+        reach, lower, state = _screen(
+            K, (1.0 - float(band)) * float(gamma), samples, weights, found
+        )
         order = np.argsort(-lower, kind="stable")  # the plants closest to γ first
         close = order[reach[order]][: int(cap)]
         for k in sorted(set(close.tolist()) | set(order[: int(top)].tolist())):
-            found, count = search(int(k), int(state[k]))
+            found_k, count = search(int(k), int(state[k]))
             searched, evaluations = searched + 1, evaluations + int(count)
-            within[k] &= found <= level
-            worst = max(worst, float(found))
+            within[k] &= found_k <= level
+            worst = max(worst, float(found_k))
     return SampleCheck(
         n=N,
         stable_fraction=float(stable.mean()),
@@ -290,31 +345,48 @@ def plant_screen(K, level: float, samples, weights) -> tuple[np.ndarray, np.ndar
     """Per fresh plant of ``samples`` (N draws × S states): whether some state reaches
     ``level``, a lower bound on its norm, and the state where that bound is largest.
 
-    Batched: the Hamiltonian test of :func:`check_samples` at ``level`` (an unstable model
-    counts as reaching it) and the lower bounds σ̄(G(jω)), ω ∈ {0} ∪ |λ(A_cl)|.
+    Batched: the lower bounds σ̄(G(jω)), ω ∈ {0} ∪ |λ(A_cl)| of :func:`check_samples`; a
+    plant whose bound reaches ``level`` at some state reaches it (σ̄(G(jω)) ≤ ‖T‖∞); the
+    others get the Hamiltonian test of :func:`check_samples` at ``level`` at every state
+    (an unstable model counts as reaching it).
 
     Returns:
         ``reach`` (N,) bool, ``lower`` (N,), ``state`` (N,) int index into ``samples.q``.
     """
-    N, S = samples.n_parameter_samples, samples.n_state_samples
-    n = samples.eta.shape[-1]
-    K = np.asarray(K, dtype=float)
-    C, D = weights.matrices(n)
-    Ccl = C - D @ K
-    reach = np.zeros(N, dtype=bool)
-    lower = np.full((S, N), np.inf)
-    for s, (eta, phi) in enumerate(
-        zip(samples.eta.reshape(S, N, n, n), samples.phi.reshape(S, N, n, n))
-    ):
-        Acl = np.zeros((N, 2 * n, 2 * n))
-        Acl[:, :n, n:] = np.eye(n)
-        Acl[:, n:, :] = -(eta @ K)
-        B1 = np.concatenate([np.zeros((N, n, n)), phi], axis=1)
-        ev = np.linalg.eigvals(Acl)
+    found = _decide_lower(K, samples.eta, samples.phi, weights, samples.n_parameter_samples)
+    return _screen(K, level, samples, weights, found)
+
+
+def _decide_lower(K, eta, phi, weights, chunk: int) -> _Decided:
+    """Stability and lower bounds of every model (no norms): :func:`_decide`'s first pass."""
+    N = len(eta)
+    Acl, B1, Ccl, _ = _closed_loops(K, eta, phi, weights)
+    stable = np.zeros(N, dtype=bool)
+    lower = np.full(N, -np.inf)
+    for lo in range(0, N, max(1, int(chunk))):
+        sl = slice(lo, min(lo + int(chunk), N))
+        ev = np.linalg.eigvals(Acl[sl])
         st = _stable(ev)
-        reach |= ~st
-        idx = np.flatnonzero(st)
+        stable[sl] = st
+        idx = np.arange(sl.start, sl.stop)[st]
         if len(idx):
-            reach[idx] |= _crosses(Acl[idx], B1[idx], Ccl.T @ Ccl, float(level))
-            lower[s, idx] = _lower_bounds(Acl[idx], B1[idx], Ccl, ev[st])
+            lower[idx] = _lower_bounds(Acl[idx], B1[idx], Ccl, ev[st])
+    summary = SampleCheck(N, float(stable.mean()), 0.0, float("nan"), float("nan"))
+    return _Decided(summary, stable, np.zeros(N, dtype=bool), lower, {})
+
+
+def _screen(K, level: float, samples, weights, found: _Decided):
+    """:func:`plant_screen` from the per-model findings of :func:`_decide`."""
+    N, S = samples.n_parameter_samples, samples.n_state_samples
+    stable = found.stable.reshape(S, N)
+    lower = np.where(stable, found.lower.reshape(S, N), np.inf)
+    reach = ~stable.all(axis=0) | (lower >= float(level)).any(axis=0)
+    for i, v in found.exact.items():  # a norm already computed decides its plant
+        reach[i % N] |= v >= float(level)
+    rest = np.flatnonzero(~reach)
+    if len(rest):  # the Hamiltonian test at the level, for every state of those plants
+        idx = (np.arange(S)[:, None] * N + rest[None, :]).ravel()
+        Acl, B1, _, CtC = _closed_loops(K, samples.eta[idx], samples.phi[idx], weights)
+        hit = _crosses(Acl, B1, CtC, float(level)).reshape(S, len(rest)).any(axis=0)
+        reach[rest] = hit
     return reach, lower.max(axis=0), lower.argmax(axis=0)

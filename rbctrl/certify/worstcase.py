@@ -47,6 +47,7 @@ __all__ = [
     "POLISH_RTOL",
     "POLISH_WINDOW",
     "WorstCase",
+    "plant_bodies",
     "plant_model",
     "searched_columns",
     "worst_case",
@@ -171,16 +172,22 @@ def _full_xi(spec, xi: np.ndarray) -> np.ndarray:
     return full
 
 
-def plant_model(robot, spec, xi, dq) -> tuple[np.ndarray, np.ndarray]:
-    """(η, φ) of Eq. (13) at draws ξ (one per searched parameter of ``spec``, in order:
-    every one but damping and friction) and joint position q = integrate(q₀, dq) [rad]:
-    vec M = Π(ξ)ᵀ A(q), M̂ = Π̂ᵀ A(q)."""
+def plant_bodies(robot, spec, xi) -> np.ndarray:
+    """Body parameters Π(ξ) of every moving joint, shape (nv, 10), at draws ξ (one per
+    searched parameter of ``spec``, in order: every one but damping and friction)."""
     pars = [p for p in spec.parameters if _searched(p)]
     xi = np.asarray(xi, dtype=float)
     if xi.shape != (len(pars),):
         raise InvalidInputError(f"xi must have {len(pars)} entries, got {xi.shape}", value=xi)
     full = _full_xi(spec, xi)
-    body = sample_body_parameters(robot, spec, full, parameter_factors(robot, spec, full)[0])
+    return sample_body_parameters(robot, spec, full, parameter_factors(robot, spec, full)[0])[0]
+
+
+def plant_model(robot, spec, xi, dq) -> tuple[np.ndarray, np.ndarray]:
+    """(η, φ) of Eq. (13) at draws ξ (one per searched parameter of ``spec``, in order:
+    every one but damping and friction) and joint position q = integrate(q₀, dq) [rad]:
+    vec M = Π(ξ)ᵀ A(q), M̂ = Π̂ᵀ A(q)."""
+    body = plant_bodies(robot, spec, xi)
     q = robot.integrate(robot.neutral(), np.asarray(dq, dtype=float))
     A, _ = body_regressors(robot, q, np.zeros(robot.nv))
     n = robot.nv

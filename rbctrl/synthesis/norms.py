@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["closed_loop", "frequency_gains", "hinf_norm"]
+__all__ = ["closed_loop", "frequency_gains", "hinf_norm", "hinf_peak"]
 
 
 def frequency_gains(A, B, C, D, w) -> np.ndarray:
@@ -38,45 +38,61 @@ def hinf_norm(A, B, C, D, *, rtol: float = 1e-8) -> float:
     :math:`\\bar\\sigma(G(j(ω_i+ω_{i+1})/2))` (Boyd & Balakrishnan 1990); it stops when H(γ)
     has none. Returns ``inf`` if A has an eigenvalue with Re ≥ 0.
     """
+    return hinf_peak(A, B, C, D, rtol=rtol)[0]
+
+
+def hinf_peak(A, B, C, D, *, rtol: float = 1e-8) -> tuple[float, float]:
+    """(:func:`hinf_norm`, ω [rad/s]): the norm and the frequency of its last lower bound,
+    where :math:`\\bar\\sigma(G(jω))` is within ``rtol`` (relative, 2·rtol) of the norm
+    (ω = nan for an unstable or zero system)."""
     A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, C, D))
-    n = A.shape[0]
     ev = np.linalg.eigvals(A)
     if np.any(ev.real >= -1e-12 * max(1.0, np.abs(ev).max())):
-        return float("inf")
+        return float("inf"), float("nan")
     cands = np.concatenate([[0.0], np.abs(ev.imag), np.abs(ev)])
-    glb = max(
-        float(np.linalg.svd(D, compute_uv=False)[0]),
-        float(frequency_gains(A, B, C, D, cands).max()),
-    )
+    gains = frequency_gains(A, B, C, D, cands)
+    at = int(np.argmax(gains))
+    glb, peak = float(gains[at]), float(cands[at])
+    dmax = float(np.linalg.svd(D, compute_uv=False)[0])
+    if dmax > glb:
+        glb, peak = dmax, float("inf")
     if glb == 0.0:
-        return 0.0
+        return 0.0, float("nan")
+    m = C.shape[0]
+    nodirect = not D.any()
     for _ in range(100):
         g = (1.0 + 2.0 * rtol) * glb
-        R = g * g * np.eye(D.shape[1]) - D.T @ D
-        Ri = np.linalg.inv(R)
-        Ah = A + B @ Ri @ D.T @ C
-        H = np.block(
-            [
-                [Ah, B @ Ri @ B.T],
-                [-C.T @ (np.eye(C.shape[0]) + D @ Ri @ D.T) @ C, -Ah.T],
-            ]
-        )
+        if nodirect:  # D = 0: R = γ²I, the same matrix without the inverse
+            H = np.empty((2 * A.shape[0], 2 * A.shape[0]))
+            k = A.shape[0]
+            H[:k, :k] = A
+            H[:k, k:] = (B @ B.T) / (g * g)
+            H[k:, :k] = -(C.T @ C)
+            H[k:, k:] = -A.T
+        else:
+            R = g * g * np.eye(D.shape[1]) - D.T @ D
+            Ri = np.linalg.inv(R)
+            Ah = A + B @ Ri @ D.T @ C
+            H = np.block(
+                [
+                    [Ah, B @ Ri @ B.T],
+                    [-C.T @ (np.eye(m) + D @ Ri @ D.T) @ C, -Ah.T],
+                ]
+            )
         lam = np.linalg.eigvals(H)
         tol = 1e-7 * max(1.0, np.abs(lam).max())
         w = np.sort(np.abs(lam[np.abs(lam.real) < tol].imag))
         w = np.unique(np.round(w, 12))
         if w.size == 0:
-            return float(g)
-        if w.size == 1:
-            mids = w
-        else:
-            mids = 0.5 * (w[:-1] + w[1:])
-        new = float(frequency_gains(A, B, C, D, mids).max())
+            return float(g), peak
+        mids = w if w.size == 1 else 0.5 * (w[:-1] + w[1:])
+        gains = frequency_gains(A, B, C, D, mids)
+        at = int(np.argmax(gains))
+        new = float(gains[at])
         if new <= glb * (1.0 + rtol):
-            return float(g)
-        glb = new
-    del n
-    return float(glb)
+            return float(g), peak
+        glb, peak = new, float(mids[at])
+    return float(glb), peak
 
 
 def closed_loop(vertex, K, C, D) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

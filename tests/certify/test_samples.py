@@ -53,3 +53,22 @@ def test_independent_models_never_reuse_a_draw_or_a_state(rr):
     s = sample_error_models(robot, spec, 100, 100, seed=1 * 100_003)
     i = np.arange(100)
     np.testing.assert_array_equal(eta[:100], s.eta.reshape(100, 100, 2, 2)[i, i])
+
+
+def test_reduced_lower_bounds_equal_the_full_frequency_gains(rr):
+    """The n×n form of the lower bounds (one ω per conjugate pair) equals max σ̄(G(jω)) over
+    ω ∈ {0} ∪ |λ(A_cl)| from the 2n×2n resolvent (frequency_gains), to 1e-12 relative."""
+    from rbctrl.certify.samples import _closed_loops, _lower_bounds
+    from rbctrl.synthesis.norms import frequency_gains
+
+    robot, spec, res = rr
+    s = sample_error_models(robot, spec, 10, 3, seed=2)
+    Acl, B1, Ccl, _ = _closed_loops(res.K, s.eta, s.phi, res.weights)
+    ev = np.linalg.eigvals(Acl)
+    got = _lower_bounds(Acl, B1, Ccl, ev)
+    D = np.zeros((Ccl.shape[0], B1.shape[2]))
+    ref = [
+        frequency_gains(a, b, Ccl, D, np.concatenate([[0.0], np.abs(e)])).max()
+        for a, b, e in zip(Acl, B1, ev)
+    ]
+    assert np.allclose(got, ref, rtol=1e-12, atol=0)

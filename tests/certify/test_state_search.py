@@ -93,3 +93,40 @@ def test_screen_reaches_a_level_exactly_when_a_state_does(rr):
     assert np.array_equal(reach[far], (exact.max(axis=0) >= level)[far])
     assert np.all(lower <= exact.max(axis=0) * (1 + 1e-9))
     assert np.all((0 <= state) & (state < 5))
+
+
+def test_analytic_gradient_matches_central_differences_of_the_norm(rr):
+    """norm_gradient's derivative along dM agrees with central differences of σ̄(G(jω*)) at
+    the peak frequency (Danskin: the derivative of the norm, to 1e-5) and, loosely, of the
+    norm itself (exact to 1e-8 only, 1e-2); its norm is hinf_norm's."""
+    from rbctrl.certify.state_search import norm_gradient
+    from rbctrl.synthesis.norms import frequency_gains, hinf_peak
+
+    robot, _, res = rr
+    n = robot.nv
+    C, D = res.weights.matrices(n)
+    rng = np.random.default_rng(2)
+    M = robot.mass_matrix(robot.neutral() + 0.3)
+    M_hat = M * 1.05
+    dM = rng.standard_normal((3, n, n))
+    dM = dM + np.swapaxes(dM, 1, 2)
+    dMh = rng.standard_normal((3, n, n))
+    dMh = dMh + np.swapaxes(dMh, 1, 2)
+
+    def loop(M, Mh):
+        phi = np.linalg.inv(M)
+        phi = 0.5 * (phi + phi.T)
+        return closed_loop(error_model(phi @ Mh, phi), res.K, C, D)
+
+    value, grad = norm_gradient(res.K, C, D, M, M_hat, dM, dMh)
+    assert value == pytest.approx(hinf_norm(*loop(M, M_hat)), rel=1e-12)
+    w = hinf_peak(*loop(M, M_hat))[1]
+    h = 1e-7 * np.abs(M).max()
+    for k in range(3):
+        up, down = (M + h * dM[k], M_hat + h * dMh[k]), (M - h * dM[k], M_hat - h * dMh[k])
+        at_w = frequency_gains(*loop(*up), [w])[0] - frequency_gains(*loop(*down), [w])[0]
+        assert grad[k] == pytest.approx(at_w / (2 * h), rel=1e-5)
+        big = 1e3 * h  # the norm is exact to 1e-8: a larger step
+        up, down = (M + big * dM[k], M_hat + big * dMh[k]), (M - big * dM[k], M_hat - big * dMh[k])
+        fd = (hinf_norm(*loop(*up)) - hinf_norm(*loop(*down))) / (2 * big)
+        assert grad[k] == pytest.approx(fd, rel=1e-2)

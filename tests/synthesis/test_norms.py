@@ -97,3 +97,17 @@ def test_frequency_gains_match_one_frequency_at_a_time():
             for x in w
         ]
         np.testing.assert_allclose(frequency_gains(A, B, C, D, w), ref, rtol=1e-12)
+
+
+def test_peak_frequency_attains_the_norm():
+    """hinf_peak's ω gives σ̄(G(jω)) within 1e-7 of the norm, which is hinf_norm's, for a
+    lightly damped second-order system whose peak is near its natural frequency."""
+    from rbctrl.synthesis.norms import frequency_gains, hinf_peak
+
+    wn, z = 3.0, 0.05
+    A = np.array([[0.0, 1.0], [-(wn**2), -2 * z * wn]])
+    B, C, D = np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]]), np.zeros((1, 1))
+    value, w = hinf_peak(A, B, C, D)
+    assert value == hinf_norm(A, B, C, D)
+    assert frequency_gains(A, B, C, D, [w])[0] == pytest.approx(value, rel=1e-7)
+    assert abs(w - wn * np.sqrt(1 - 2 * z * z)) < 1e-2 * wn
