@@ -19,6 +19,7 @@ from rbctrl.certify.samples import SampleCheck, independent_models
 from rbctrl.control.baselines import baseline_gains
 from rbctrl.core.io import write_json
 from rbctrl.core.progress import Progress
+from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InvalidInputError
 from rbctrl.files.binding import portable_document, urdf_binding
 from rbctrl.files.design_file import CONVENTION, FORMAT_VERSION, design_status
@@ -223,6 +224,7 @@ class DesignRun:
         return "\n".join(lines)
 
 
+@single_blas_thread
 def run_design(
     robot: Robot | str,
     *,

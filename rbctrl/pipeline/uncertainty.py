@@ -10,6 +10,7 @@ import os
 from dataclasses import dataclass, field
 
 from rbctrl.core.progress import Progress
+from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InvalidInputError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
@@ -103,6 +104,7 @@ class UncertaintyResult:
         return "\n\n".join(parts)
 
 
+@single_blas_thread
 def run_uncertainty(
     robot: Robot | str,
     *,

@@ -18,14 +18,26 @@ def in_hull(points: np.ndarray, vertices: np.ndarray, *, tol: float = 1e-9) -> n
     """LP membership test: is each point a convex combination of the vertices?
 
     Solves, per point p, the feasibility LP  β ≥ 0, Σβ = 1, Vᵀβ = p (HiGHS), with the
-    coordinates scaled by the vertices' spread so the tolerance is relative.
+    coordinates scaled by the vertices' spread so the tolerance is relative. Every hull
+    point lies in the vertices' bounding box, so the LP's optimum Σ|Vᵀβ − p| is at least
+    the L1 distance from p to that box: a point farther than the tolerance from the box is
+    outside without an LP. With two vertices (the paper's polytope, Eqs. 37–38) the hull is
+    a segment and the same optimum is min over t ∈ [0, 1] of Σ_i |v_0i + t(v_1i − v_0i) − p_i|,
+    convex and piecewise linear in t: its minimiser is a weighted median (weights
+    |v_1i − v_0i|) clipped to [0, 1], so no LP is needed at all.
     """
     vertices = np.asarray(vertices, dtype=float)
     scale = np.ptp(vertices, axis=0)
     scale = np.where(scale > 0, scale, np.maximum(np.abs(vertices).max(0), 1.0))
     V = vertices / scale
-    ok = np.empty(len(points), dtype=bool)
-    for i, p in enumerate(np.asarray(points, dtype=float) / scale):
+    P = np.asarray(points, dtype=float) / scale
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    gap = (np.maximum(lo - P, 0.0) + np.maximum(P - hi, 0.0)).sum(axis=1)
+    if len(V) == 2:
+        return _segment_l1(P, V[0], V[1]) <= tol * P.shape[1]
+    ok = np.zeros(len(P), dtype=bool)
+    for i in np.flatnonzero(gap <= 10 * tol * P.shape[1]):
+        p = P[i]
         # Feasibility with slack s ≥ |V^T β − p| minimised: min Σs.
         d = len(p)
         A = np.block([[V.T, -np.eye(d)], [-V.T, -np.eye(d)]])
@@ -41,6 +53,19 @@ def in_hull(points: np.ndarray, vertices: np.ndarray, *, tol: float = 1e-9) -> n
         )
         ok[i] = res.status == 0 and res.fun <= tol * d
     return ok
+
+
+def _segment_l1(P: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per row p of P, min over t ∈ [0, 1] of ‖a + t(b − a) − p‖₁."""
+    d = b - a
+    moving = np.abs(d) > 0
+    w = np.abs(d[moving])
+    knots = (P[:, moving] - a[moving]) / d[moving]  # where each term's kink lies, (N, m)
+    order = np.argsort(knots, axis=1)
+    cum = np.cumsum(w[order], axis=1)
+    med = np.argmax(cum >= 0.5 * cum[:, -1:], axis=1)  # weighted median of the kinks
+    t = np.clip(np.take_along_axis(knots, np.take_along_axis(order, med[:, None], 1), 1), 0, 1)
+    return np.abs(a + t * d - P).sum(axis=1)
 
 
 def coverage(polytope: Polytope, samples, *, max_lp_points: int = 300) -> float:

@@ -110,21 +110,29 @@ def lmi_violations(
         )
     C, D = weights.matrices(n)
     CW = (C - D @ K) @ W
-    const = CW.T @ CW
+    # A W = [W_lower; 0], so H_s = H_c − [0; ηKW] − [0; ηKW]ᵀ + [0 0; 0 φφᵀ/γ²] with the
+    # constant H_c = A W + (A W)ᵀ + (CW)ᵀCW: one product per sample, written in place.
+    Hc = CW.T @ CW
+    Hc[:n] += W[n:]
+    Hc[:, :n] += W[n:].T
     KW = K @ W
+    eye = np.eye(2 * n)
     out = np.empty(len(eta))
     for lo in range(0, len(eta), _CHUNK):
         e, p = eta[lo : lo + _CHUNK], phi[lo : lo + _CHUNK]
-        AclW = np.broadcast_to(W[n:], (len(e), n, 2 * n)).copy()  # A W = [W_lower; 0]
-        AclW = np.concatenate([AclW, -(e @ KW)], axis=1)  # rows: [W[n:]; −ηKW]
-        H = AclW + np.swapaxes(AclW, 1, 2) + const
+        E = e @ KW  # (m, n, 2n)
+        H = np.empty((len(e), 2 * n, 2 * n))
+        H[:] = Hc
+        H[:, n:] -= E
+        H[:, :, n:] -= np.swapaxes(E, 1, 2)
         H[:, n:, n:] += (p @ np.swapaxes(p, 1, 2)) / gamma**2
         res = np.empty(len(H))
         todo = np.arange(len(H))
         if screen:
             # −H − δ‖H‖_F I ≻ 0 proves λ_max(H) < −δ‖H‖_F ≤ −δ max|λ(H)|
             fro = np.sqrt(np.einsum("kij,kij->k", H, H))
-            shifted = -H - (_SCREEN * fro)[:, None, None] * np.eye(2 * n)
+            shifted = np.negative(H)
+            shifted -= (_SCREEN * fro)[:, None, None] * eye
             ok = _positive_definite(shifted)
             res[ok] = -_SCREEN
             todo = np.flatnonzero(~ok)
