@@ -109,6 +109,13 @@ class LmiProgram:
                 r, c = np.unravel_index(np.arange(size), shape)
                 arr[k, r, c] = 1.0
             self.basis[name] = arr
+        self._entries: dict[str, tuple[np.ndarray, np.ndarray, bool]] = {}
+        for name, shape, sym in variables:
+            if sym:
+                r, c, _ = _tri(shape[0], lower=False)
+            else:
+                r, c = np.unravel_index(np.arange(shape[0] * shape[1]), shape)
+            self._entries[name] = (np.asarray(r), np.asarray(c), sym)
         self.blocks: list[tuple[np.ndarray, np.ndarray]] = []
         self.labels: list[str] = []
         self.terms: list[list[tuple[str, np.ndarray, np.ndarray, int]] | None] = []
@@ -136,9 +143,16 @@ class LmiProgram:
         fk = np.zeros((self.nx, *f0.shape))
         for var, L, R, q in terms:
             o, size = self.offsets[var]
-            B = self.basis[var][o : o + size]
-            Bq = np.einsum("kab,st->kasbt", B, np.eye(q)).reshape(size, B.shape[1] * q, -1)
-            Y = L @ Bq @ R.T
+            rows, cols, sym = self._entries[var]
+            d = f0.shape[0]
+            L3 = np.asarray(L, float).reshape(d, -1, q)
+            R3 = np.asarray(R, float).reshape(d, -1, q)
+            # basis element k has a 1 at (rows_k, cols_k) (and its mirror when symmetric):
+            # L (E ⊗ I_q) Rᵀ = Σ_t L[:, a q + t] R[:, b q + t]ᵀ over its entries (a, b)
+            Y = np.einsum("ikt,jkt->kij", L3[:, rows], R3[:, cols])
+            if sym:
+                off = rows != cols
+                Y[off] += np.einsum("ikt,jkt->kij", L3[:, cols[off]], R3[:, rows[off]])
             fk[o : o + size] += Y + np.swapaxes(Y, 1, 2)
         self.blocks.append((0.5 * (f0 + f0.T), fk))
         self.labels.append(label)
