@@ -50,8 +50,10 @@ __all__ = [
     "COVERAGE_DRAWS",
     "POLYTOPE_COVERAGE",
     "DesignChecks",
+    "SearchedChecks",
     "fresh_plant_check",
     "run_checks",
+    "search_checks",
     "set_coverage",
 ]
 
@@ -185,6 +187,56 @@ def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> t
     return float(uset.frame.contains(pts).mean()), len(pts)
 
 
+@dataclass(frozen=True)
+class SearchedChecks:
+    """The searches of :func:`run_checks`, which need no fresh-plant check: the set's
+    coverage (measured on independent draws when the set has a frame, else as given) and
+    the worst case (:func:`search_checks`)."""
+
+    coverage: float
+    n_fresh: int
+    worst: WorstCase
+
+
+@single_blas_thread
+def search_checks(
+    robot,
+    spec,
+    result,
+    polytope,
+    coverage: float,
+    n_fresh: int,
+    *,
+    seed: int = 0,
+    quick: bool = False,
+    progress: bool | None = None,
+) -> SearchedChecks:
+    """Coverage and worst case of a design (arguments of :func:`run_checks`); independent
+    of the fresh-plant check, so they may run beside it."""
+    if getattr(polytope, "frame", None) is not None:  # independent draws, with its CI
+        coverage, n_fresh = set_coverage(
+            robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
+        )
+    n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
+    bar = Progress("worst-case search", enabled=progress, unit="gen")
+    worst = worst_case(
+        robot,
+        spec,
+        result.K,
+        result.gamma,
+        weights=result.weights,
+        n_start=n_start,
+        maxiter=maxiter,
+        popsize=popsize,
+        seed=seed,
+        polytope=polytope,
+        progress=bar,
+        polish=polish,
+    )
+    bar.close()
+    return SearchedChecks(float(coverage), int(n_fresh), worst)
+
+
 @single_blas_thread
 def run_checks(
     robot,
@@ -200,6 +252,7 @@ def run_checks(
     quick: bool = False,
     k_bound: bool = False,
     progress: bool | None = None,
+    searched: SearchedChecks | None = None,
 ) -> DesignChecks:
     """Certificates, worst case and sampled-data check of a synthesised design.
 
@@ -215,12 +268,23 @@ def run_checks(
         seed: Seed of the worst-case search. quick: Smaller search budget.
         k_bound: Whether a gain bound added a decision variable.
         progress: Bar of the worst-case search (``None``: only on a terminal).
+        searched: :func:`search_checks` of the same arguments, when already run (e.g. in
+            a second process beside the fresh-plant check); else it runs here.
     """
-    independent = getattr(polytope, "frame", None) is not None
-    if independent:  # measured on independent draws, with its confidence interval
-        coverage, n_fresh = set_coverage(
-            robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
+    if searched is None:
+        searched = search_checks(
+            robot,
+            spec,
+            result,
+            polytope,
+            coverage,
+            n_fresh,
+            seed=seed,
+            quick=quick,
+            progress=progress,
         )
+    independent = getattr(polytope, "frame", None) is not None
+    coverage, n_fresh = searched.coverage, searched.n_fresh
     name = polytope.description if polytope.method in ("ellipsoid", "hybrid") else ""
     poly = polytope_certificate(result, coverage, n_fresh, set_name=name, independent=independent)
     sampled = sampled_certificate(check, result.gamma)
@@ -239,22 +303,5 @@ def run_checks(
         )
     else:
         scenario = scenario_certificate(result, n_build, k_bound=k_bound)
-    n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
-    bar = Progress("worst-case search", enabled=progress, unit="gen")
-    worst = worst_case(
-        robot,
-        spec,
-        result.K,
-        result.gamma,
-        weights=result.weights,
-        n_start=n_start,
-        maxiter=maxiter,
-        popsize=popsize,
-        seed=seed,
-        polytope=polytope,
-        progress=bar,
-        polish=polish,
-    )
-    bar.close()
     sd = check_sampled_data(result, CONTROL_PERIOD)
-    return DesignChecks(poly, sampled, scenario, note, worst, sd)
+    return DesignChecks(poly, sampled, scenario, note, searched.worst, sd)

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from rbctrl._version import __version__
-from rbctrl.certify.checks import DesignChecks, fresh_plant_check, run_checks
+from rbctrl.certify.checks import DesignChecks, fresh_plant_check, run_checks, search_checks
 from rbctrl.certify.lambda_bound import LambdaBound, error_sentence, lambda_bound
 from rbctrl.certify.samples import SampleCheck, independent_models
 from rbctrl.control.baselines import baseline_gains
@@ -24,6 +24,7 @@ from rbctrl.errors import InvalidInputError
 from rbctrl.files.binding import portable_document, urdf_binding
 from rbctrl.files.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.model.robot import Robot
+from rbctrl.pipeline._beside import beside
 from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
@@ -298,6 +299,20 @@ def run_design(
                 **(QUICK_CUTS if synthesis.quick else {}),
                 **kwargs,
             )
+        # Coverage and worst case beside the fresh-plant check, baselines and λ (2 cores).
+        searched = beside(
+            lambda: search_checks(
+                unc.robot,
+                unc.spec,
+                result,
+                poly,
+                cov,
+                len(unc.fresh.eta),
+                seed=seed,
+                quick=synthesis.quick,
+                progress=False,
+            )
+        )
         # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
         check = fresh_plant_check(
             unc.robot,
@@ -305,6 +320,10 @@ def run_design(
             result,
             seed=seed,
             progress=Progress("fresh-plant check", enabled=bars, unit="state"),
+        )
+        # λ inside the guarantee (issue 19 item 3): steady and (≤ 3 joints) peak bounds.
+        lam = lambda_bound(
+            unc.robot, unc.spec, result.K, unc.samples, vertices=result.vertices, seed=seed
         )
         baselines = baseline_gains(unc.robot, result.vertices, result.weights)
         checks = run_checks(
@@ -319,11 +338,7 @@ def run_design(
             seed=seed,
             quick=synthesis.quick,
             k_bound=synthesis.bounds_gain,
-            progress=bars,
-        )
-        # λ inside the guarantee (issue 19 item 3): steady and (≤ 3 joints) peak bounds.
-        lam = lambda_bound(
-            unc.robot, unc.spec, result.K, unc.samples, vertices=result.vertices, seed=seed
+            searched=searched.result(),
         )
     design = DesignRun(unc, poly, cov, result, check, baselines, checks, lam)
     if out is not None:

@@ -32,6 +32,8 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 
+from rbctrl.synthesis._block_store import sparse_rows
+
 __all__ = ["ipm"]
 
 #: The primal residual may stall above ``tol`` once the gap has closed (ill-conditioned X
@@ -171,7 +173,7 @@ def ipm(
     coords = _coords(prog)
     order = [i for gr in groups for i in gr.members]
     Cv = np.concatenate([-prog.blocks[i][0].ravel() for i in order])
-    A = sp.hstack([sp.csr_matrix(prog.blocks[i][1].reshape(nx, -1)) for i in order]).tocsr()
+    A = sp.hstack([sparse_rows(prog.blocks[i][1]) for i in order]).tocsr()
     AT = A.T.tocsr()
 
     def split(v: np.ndarray) -> list[np.ndarray]:

@@ -24,9 +24,17 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
+from rbctrl.synthesis import _block_store
 from rbctrl.synthesis._ipm import ipm
 
-__all__ = ["LmiProgram", "SdpSolution", "block_margins", "check_options", "solve"]
+__all__ = [
+    "LmiProgram",
+    "SdpSolution",
+    "block_margins",
+    "check_options",
+    "solve",
+]
+
 
 SOLVERS = ("IPM", "CLARABEL", "SCS")
 _IPM_OPTIONS = frozenset({"tol", "max_iter"})
@@ -140,6 +148,32 @@ class LmiProgram:
                 The IPM builds its normal equations from this structure.
         """
         f0 = np.asarray(f0, dtype=float)
+        key, store = None, _block_store.active()
+        if store is not None:
+            key = (
+                tuple(self.variables),
+                f0.shape,
+                f0.tobytes(),
+                tuple(
+                    (
+                        v,
+                        np.shape(L),
+                        np.asarray(L, float).tobytes(),
+                        np.shape(R),
+                        np.asarray(R, float).tobytes(),
+                        q,
+                    )
+                    for v, L, R, q in terms
+                ),
+            )
+            hit = store.get(key)
+            if hit is not None:
+                self.blocks.append(hit)
+                self.labels.append(label)
+                self.terms.append(
+                    [(v, np.asarray(L, float), np.asarray(R, float), q) for v, L, R, q in terms]
+                )
+                return
         fk = np.zeros((self.nx, *f0.shape))
         for var, L, R, q in terms:
             o, size = self.offsets[var]
@@ -154,7 +188,12 @@ class LmiProgram:
                 off = rows != cols
                 Y[off] += np.einsum("ikt,jkt->kij", L3[:, cols[off]], R3[:, rows[off]])
             fk[o : o + size] += Y + np.swapaxes(Y, 1, 2)
-        self.blocks.append((0.5 * (f0 + f0.T), fk))
+        block = (0.5 * (f0 + f0.T), fk)
+        if key is not None:
+            block[0].flags.writeable = False
+            fk.flags.writeable = False
+            store[key] = block
+        self.blocks.append(block)
         self.labels.append(label)
         self.terms.append(
             [(v, np.asarray(L, float), np.asarray(R, float), q) for v, L, R, q in terms]

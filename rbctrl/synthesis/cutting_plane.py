@@ -28,8 +28,10 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from rbctrl.core.progress import Progress
+from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InvalidInputError
 from rbctrl.polytope.build import Vertex, error_model
+from rbctrl.synthesis._block_store import reuse_blocks
 from rbctrl.synthesis.lmi import synthesize
 from rbctrl.synthesis.result import SynthesisResult
 from rbctrl.synthesis.weights import DEFAULT_WEIGHTS
@@ -78,6 +80,7 @@ class CutSynthesisResult(SynthesisResult):
         return out
 
 
+@single_blas_thread
 def lmi_violations(
     K, gamma: float, W, eta_samples, phi_samples, weights=DEFAULT_WEIGHTS, *, screen=False
 ):
@@ -166,6 +169,7 @@ def _pick(fresh: np.ndarray, viol: np.ndarray, groups, k: int) -> np.ndarray:
     return order[np.sort(first)][:k]
 
 
+@single_blas_thread
 def synthesize_with_cuts(
     vertices: Sequence[Vertex],
     eta_samples,
@@ -219,12 +223,43 @@ def synthesize_with_cuts(
     vs = list(vertices)
     cuts: list[tuple[int, ...]] = []
     added: list[int] = []
-    history = []
-    rounds = 0
+    history: list = []
     bar = Progress("cutting-plane rounds", enabled=progress, unit="round")
+    with reuse_blocks():  # each round re-solves with the earlier vertices' blocks
+        res, viol, frac, rounds = _rounds(
+            vs,
+            eta,
+            phi,
+            max_rounds,
+            cuts_per_round,
+            tol,
+            groups,
+            bar,
+            cuts,
+            added,
+            history,
+            synthesize_kwargs,
+        )
+    bar.close()
+    base = {f.name: getattr(res, f.name) for f in fields(SynthesisResult)}
+    return CutSynthesisResult(
+        **base,
+        rounds=rounds,
+        cut_indices=tuple(cuts),
+        sample_fraction=frac,
+        worst_violation=float(viol.max()) if len(viol) else 0.0,
+        history=tuple(history),
+        total_time=time.perf_counter() - t0,
+    )
+
+
+def _rounds(vs, eta, phi, max_rounds, cuts_per_round, tol, groups, bar, cuts, added, history, kw):
+    """The rounds of :func:`synthesize_with_cuts` (``vs``, ``cuts``, ``added``, ``history``
+    grow in place): (last result, its violations, sample fraction, rounds)."""
+    rounds = 0
     while True:
         ts = time.perf_counter()
-        res = synthesize(vs, **synthesize_kwargs)
+        res = synthesize(vs, **kw)
         viol = lmi_violations(res.K, res.gamma, res.W, eta, phi, res.weights, screen=True)
         bad = np.flatnonzero(viol > tol)
         frac = 1.0 - len(bad) / max(1, len(viol))
@@ -238,14 +273,4 @@ def synthesize_with_cuts(
         cuts.append(tuple(int(i) for i in pick))
         vs += [error_model(eta[i], 0.5 * (phi[i] + phi[i].T)) for i in pick]
         rounds += 1
-    bar.close()
-    base = {f.name: getattr(res, f.name) for f in fields(SynthesisResult)}
-    return CutSynthesisResult(
-        **base,
-        rounds=rounds,
-        cut_indices=tuple(cuts),
-        sample_fraction=frac,
-        worst_violation=float(viol.max()) if len(viol) else 0.0,
-        history=tuple(history),
-        total_time=time.perf_counter() - t0,
-    )
+    return res, viol, frac, rounds

@@ -131,13 +131,15 @@ def _pick(data: dict, block: str, keys) -> dict:
 
 
 @pytest.fixture(scope="module")
-def seeded_pair(monkeypatch_module):
-    """Two quick designs of the RR arm, seed 0 and seed 7, and the worst-case seeds used."""
-    used = []
+def seeded_pair(monkeypatch_module, tmp_path_factory):
+    """Two quick designs of the RR arm, seed 0 and seed 7, and the worst-case seeds used
+    (written to a file: the search may run in a forked second process)."""
+    log = tmp_path_factory.mktemp("seeds") / "used.txt"
     real = checks.worst_case
 
     def spy(*args, **kwargs):
-        used.append(kwargs["seed"])
+        with open(log, "a") as fh:
+            fh.write(f"{kwargs['seed']}\n")
         return real(*args, **kwargs)
 
     monkeypatch_module.setattr(checks, "worst_case", spy)
@@ -150,7 +152,7 @@ def seeded_pair(monkeypatch_module):
         )
         for s in (0, 7)
     ]
-    return docs, used
+    return docs, [int(line) for line in log.read_text().split()]
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,82 @@
+"""Run one call in a forked second process while the caller works on (private).
+
+A design's certification has two independent halves: the fresh-plant check (with its
+state search) and the set coverage, worst-case search and sampled-data check. On a machine
+with two or more cores :func:`beside` starts the second half in a child made by ``fork``
+(which inherits the robot, the spec and the synthesis result, so nothing but the answer is
+pickled) and the caller runs the first; both are the same deterministic calls as in one
+process, so the answer is the same (the child's warnings are raised again in the caller).
+Where ``fork`` is unavailable, on one core, or when
+the child fails (its answer does not arrive), the call runs in the caller instead.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import warnings
+from collections.abc import Callable
+from typing import Generic, TypeVar
+
+__all__ = ["Beside", "beside"]
+
+T = TypeVar("T")
+
+
+def _child(fn: Callable[[], object], conn) -> None:
+    with warnings.catch_warnings(record=True) as caught:  # the caller's filters, recorded
+        try:
+            out: tuple = ("ok", fn())
+        except BaseException as exc:  # the caller re-raises or re-runs
+            out = ("error", exc)
+    found = [(str(w.message), w.category, w.filename, w.lineno) for w in caught]
+    try:
+        conn.send((*out, found))
+    except Exception:
+        conn.send(("error", None, found))
+    finally:
+        conn.close()
+
+
+class Beside(Generic[T]):
+    """Handle of :func:`beside`: :meth:`result` waits for the child (or runs ``fn``)."""
+
+    def __init__(self, fn: Callable[[], T]) -> None:
+        self._fn = fn
+        self._proc = None
+        self._conn = None
+        if "fork" in mp.get_all_start_methods() and (os.cpu_count() or 1) >= 2:
+            ctx = mp.get_context("fork")
+            self._conn, send = ctx.Pipe(duplex=False)
+            self._proc = ctx.Process(target=_child, args=(fn, send), daemon=True)
+            self._proc.start()
+            send.close()
+
+    @property
+    def forked(self) -> bool:
+        """Whether the call runs in a child process."""
+        return self._proc is not None
+
+    def result(self) -> T:
+        """The call's answer; an exception of the call is raised here."""
+        if self._proc is None:
+            return self._fn()
+        try:
+            kind, value, found = self._conn.recv()
+        except (EOFError, OSError):  # the child died without an answer: run it here
+            kind, value, found = "lost", None, []
+        finally:
+            self._conn.close()
+            self._proc.join()
+        for message, category, filename, lineno in found:  # the child's warnings, here
+            warnings.warn_explicit(message, category, filename, lineno)
+        if kind == "ok":
+            return value
+        if kind == "error" and value is not None:
+            raise value
+        return self._fn()
+
+
+def beside(fn: Callable[[], T]) -> Beside[T]:
+    """Start ``fn()`` beside the caller (a forked child when possible)."""
+    return Beside(fn)
