@@ -51,6 +51,8 @@ __all__ = [
     "POLYTOPE_COVERAGE",
     "DesignChecks",
     "SearchedChecks",
+    "design_coverage",
+    "design_worst_case",
     "fresh_plant_check",
     "run_checks",
     "search_checks",
@@ -168,7 +170,13 @@ def fresh_plant_check(
     )
     search = state_search(robot, spec, result.K, result.weights, samples)
     return check_plants(
-        result.K, result.gamma, samples, result.weights, progress=progress, search=search
+        result.K,
+        result.gamma,
+        samples,
+        result.weights,
+        progress=progress,
+        search=search,
+        lyapunov=getattr(result, "W", None),  # prunes only: the norms decide
     )
 
 
@@ -199,24 +207,24 @@ class SearchedChecks:
 
 
 @single_blas_thread
-def search_checks(
-    robot,
-    spec,
-    result,
-    polytope,
-    coverage: float,
-    n_fresh: int,
-    *,
-    seed: int = 0,
-    quick: bool = False,
-    progress: bool | None = None,
-) -> SearchedChecks:
-    """Coverage and worst case of a design (arguments of :func:`run_checks`); independent
-    of the fresh-plant check, so they may run beside it."""
-    if getattr(polytope, "frame", None) is not None:  # independent draws, with its CI
-        coverage, n_fresh = set_coverage(
-            robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
-        )
+def design_coverage(
+    robot, spec, polytope, coverage: float, n_fresh: int, *, seed: int = 0, quick: bool = False
+) -> tuple[float, int]:
+    """(coverage, count) of the set: measured on :data:`COVERAGE_DRAWS` independent draws
+    (:func:`set_coverage`) when it has a frame, else ``coverage`` of ``n_fresh`` as given.
+    Independent of the synthesis, so it may run beside it."""
+    if getattr(polytope, "frame", None) is None:
+        return float(coverage), int(n_fresh)
+    return set_coverage(
+        robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
+    )
+
+
+@single_blas_thread
+def design_worst_case(
+    robot, spec, result, polytope, *, seed: int = 0, quick: bool = False, progress=None
+) -> WorstCase:
+    """The worst-case search of a design with the budget of :data:`WORST_CASE_BUDGET`."""
     n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
     bar = Progress("worst-case search", enabled=progress, unit="gen")
     worst = worst_case(
@@ -234,7 +242,28 @@ def search_checks(
         polish=polish,
     )
     bar.close()
-    return SearchedChecks(float(coverage), int(n_fresh), worst)
+    return worst
+
+
+def search_checks(
+    robot,
+    spec,
+    result,
+    polytope,
+    coverage: float,
+    n_fresh: int,
+    *,
+    seed: int = 0,
+    quick: bool = False,
+    progress: bool | None = None,
+) -> SearchedChecks:
+    """Coverage and worst case of a design (arguments of :func:`run_checks`); independent
+    of the fresh-plant check, so they may run beside it."""
+    cov, n = design_coverage(robot, spec, polytope, coverage, n_fresh, seed=seed, quick=quick)
+    worst = design_worst_case(
+        robot, spec, result, polytope, seed=seed, quick=quick, progress=progress
+    )
+    return SearchedChecks(float(cov), int(n), worst)
 
 
 @single_blas_thread

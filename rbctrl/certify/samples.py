@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rbctrl.errors import InvalidInputError
+from rbctrl.synthesis.cutting_plane import lmi_violations
 from rbctrl.synthesis.norms import hinf_norm
 
 __all__ = [
@@ -187,7 +188,15 @@ class _Decided:
     exact: dict
 
 
-def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250) -> _Decided:
+def _below(K, W, eta, phi, weights, level: float) -> np.ndarray:
+    """Per model, whether P = W proves ‖T_zw‖∞ < ``level`` (bounded real lemma, Boyd et al.
+    1994 §7.2.3): A_cl W + W A_clᵀ + B1B1ᵀ/level² + W C_clᵀC_cl W ≺ 0 with W ≻ 0, shown by
+    a Cholesky factor with the relative margin of
+    :func:`rbctrl.synthesis.cutting_plane.lmi_violations` (or its eigenvalues beyond it)."""
+    return lmi_violations(K, level, W, eta, phi, weights, screen=True) <= -1e-9
+
+
+def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250, W=None) -> _Decided:
     """:func:`check_samples` on N ≥ 1 checked models, with its per-model findings.
 
     One eigenvalue call per chunk gives stability and the frequencies of the lower bounds.
@@ -195,8 +204,15 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250) -> _De
     :func:`check_samples`): every model then has ‖T‖∞ < ν(1 + 1e-7), so when
     ν(1 + 1e-7) ≤ γ(1 + 1e-4) all are within γ without a Hamiltonian test at γ; otherwise
     (or with an unstable model) each stable model gets that test, as in :func:`hinf_norm`.
+    A Lyapunov matrix ``W`` ≻ 0 (e.g. the design's) only prunes: a model it proves below
+    the worst norm so far (:func:`_below`) cannot raise it and skips the Hamiltonian test;
+    every norm and decision is still that of :func:`hinf_norm` or the Hamiltonian.
     """
     N, n = eta.shape[:2]
+    if W is not None:
+        W = np.asarray(W, dtype=float)
+        if W.shape != (2 * n, 2 * n) or not np.linalg.eigvalsh(0.5 * (W + W.T))[0] > 0:
+            W = None
     Acl, B1, Ccl, CtC = _closed_loops(K, eta, phi, weights)
     level = float(gamma) * (1 + 1e-4)
     stable = np.zeros(N, dtype=bool)
@@ -227,6 +243,8 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250) -> _De
         top = int(np.argmax(lower))
         worst = norm(top)
         cand = np.delete(np.arange(N), top)
+        if W is not None and len(cand):  # those W proves below it cannot raise it
+            cand = cand[~_below(K, W, eta[cand], phi[cand], weights, worst * (1 + 1e-7))]
         while len(cand):  # keep the plants that may exceed the worst norm so far
             cand = cand[_crosses(Acl[cand], B1[cand], CtC, worst * (1 + 1e-7))]
             if len(cand):
@@ -284,6 +302,7 @@ def check_plants(
     band: float = SEARCH_BAND,
     top: int = SEARCH_TOP,
     cap: int = SEARCH_CAP,
+    lyapunov=None,
 ) -> SampleCheck:
     """Each independent parameter draw of ``samples`` judged at its worst state.
 
@@ -300,7 +319,8 @@ def check_plants(
     largest grid lower bounds first), and the ``top`` plants of largest grid lower bound
     whatever their level, are searched from their worst grid state; a plant whose
     search exceeds γ(1 + 1e-4) is no longer within γ, and the worst norm is the largest
-    found. The result counts the searched plants.
+    found. The result counts the searched plants. ``lyapunov`` (e.g. the design's W) only
+    prunes the worst-norm search (:func:`_decide`); the numbers are the same without it.
     """
     N, S = samples.n_parameter_samples, samples.n_state_samples
     bar = None
@@ -311,7 +331,7 @@ def check_plants(
 
     # One pass over the N·S models (state-major): the per-model decisions of
     # check_samples, each draw stable / within γ when it is at all its S states.
-    found = _decide(K, gamma, samples.eta, samples.phi, weights, bar, chunk=N)
+    found = _decide(K, gamma, samples.eta, samples.phi, weights, bar, chunk=N, W=lyapunov)
     full = found.summary
     stable = found.stable.reshape(S, N).all(axis=0)
     within = (found.within & found.stable).reshape(S, N).all(axis=0)

@@ -57,6 +57,14 @@ class Beside(Generic[T]):
         """Whether the call runs in a child process."""
         return self._proc is not None
 
+    def cancel(self) -> None:
+        """Stop the child (the caller no longer needs the answer)."""
+        if self._proc is not None and self._proc.is_alive():
+            self._proc.terminate()
+        if self._proc is not None:
+            self._proc.join()
+            self._conn.close()
+
     def result(self) -> T:
         """The call's answer; an exception of the call is raised here."""
         if self._proc is None:

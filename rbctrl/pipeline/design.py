@@ -13,7 +13,14 @@ from typing import Any
 import numpy as np
 
 from rbctrl._version import __version__
-from rbctrl.certify.checks import DesignChecks, fresh_plant_check, run_checks, search_checks
+from rbctrl.certify.checks import (
+    DesignChecks,
+    SearchedChecks,
+    design_coverage,
+    design_worst_case,
+    fresh_plant_check,
+    run_checks,
+)
 from rbctrl.certify.lambda_bound import LambdaBound, error_sentence, lambda_bound
 from rbctrl.certify.samples import SampleCheck, independent_models
 from rbctrl.control.baselines import baseline_gains
@@ -268,78 +275,87 @@ def run_design(
             pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
             poly = calibrate(poly, pts, CALIBRATION_SHARE)
         cov = coverage(poly, unc.fresh)
-    kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
-    if synthesis.bounds_gain:
-        kwargs["k_bound"] = synthesis.k_bound
-    bars = True if verbose else None
-    with warnings.catch_warnings():
-        if not verbose:
-            warnings.simplefilter("ignore")
-        if synthesis.paper:
-            result = synthesize(poly.vertices, mode="paper", **kwargs)
-        elif poly.method == "ellipsoid":  # norm-bounded set (issue 19.1)
-            result = synthesize_norm_bounded(poly, **kwargs)
-        elif poly.method == "hybrid":  # box corners, each with the residual (D-scaled)
-            result = synthesize_norm_bounded(
-                poly, multipliers="full", time_limit=HYBRID_TIME_LIMIT, **kwargs
+    # The set's coverage (independent draws) needs no K: measured beside the synthesis.
+    n_fresh = len(unc.fresh.eta)
+    covered = beside(
+        lambda: design_coverage(
+            unc.robot, unc.spec, poly, cov, n_fresh, seed=seed, quick=synthesis.quick
+        )
+    )
+    try:
+        kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
+        if synthesis.bounds_gain:
+            kwargs["k_bound"] = synthesis.k_bound
+        bars = True if verbose else None
+        with warnings.catch_warnings():
+            if not verbose:
+                warnings.simplefilter("ignore")
+            if synthesis.paper:
+                result = synthesize(poly.vertices, mode="paper", **kwargs)
+            elif poly.method == "ellipsoid":  # norm-bounded set (issue 19.1)
+                result = synthesize_norm_bounded(poly, **kwargs)
+            elif poly.method == "hybrid":  # box corners, each with the residual (D-scaled)
+                result = synthesize_norm_bounded(
+                    poly, multipliers="full", time_limit=HYBRID_TIME_LIMIT, **kwargs
+                )
+            else:
+                # Cutting planes: build samples outside the polytope that violate the LMI
+                # become vertices (none for a box, which contains every sample).
+                # A round adds at most one sample per state (the samples are state-major).
+                groups = np.repeat(
+                    np.arange(unc.samples.n_state_samples), unc.samples.n_parameter_samples
+                )
+                result = synthesize_with_cuts(
+                    poly.vertices,
+                    unc.samples.eta,
+                    unc.samples.phi,
+                    progress=bars,
+                    groups=groups,
+                    **(QUICK_CUTS if synthesis.quick else {}),
+                    **kwargs,
+                )
+            # The worst case beside the fresh-plant check, baselines and λ (2 cores).
+            worst = beside(
+                lambda: design_worst_case(
+                    unc.robot,
+                    unc.spec,
+                    result,
+                    poly,
+                    seed=seed,
+                    quick=synthesis.quick,
+                    progress=False,
+                )
             )
-        else:
-            # Cutting planes: build samples outside the polytope that violate the LMI
-            # become vertices (none for a box, which contains every sample).
-            # A round adds at most one sample per state (the samples are state-major).
-            groups = np.repeat(
-                np.arange(unc.samples.n_state_samples), unc.samples.n_parameter_samples
+            # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
+            check = fresh_plant_check(
+                unc.robot,
+                unc.spec,
+                result,
+                seed=seed,
+                progress=Progress("fresh-plant check", enabled=bars, unit="state"),
             )
-            result = synthesize_with_cuts(
-                poly.vertices,
-                unc.samples.eta,
-                unc.samples.phi,
-                progress=bars,
-                groups=groups,
-                **(QUICK_CUTS if synthesis.quick else {}),
-                **kwargs,
+            # λ inside the guarantee (issue 19 item 3): steady and (≤ 3 joints) peak bounds.
+            lam = lambda_bound(
+                unc.robot, unc.spec, result.K, unc.samples, vertices=result.vertices, seed=seed
             )
-        # Coverage and worst case beside the fresh-plant check, baselines and λ (2 cores).
-        searched = beside(
-            lambda: search_checks(
+            baselines = baseline_gains(unc.robot, result.vertices, result.weights)
+            checks = run_checks(
                 unc.robot,
                 unc.spec,
                 result,
                 poly,
                 cov,
                 len(unc.fresh.eta),
+                check,
+                unc.samples.n_parameter_samples,  # scenario N counts draws (issue 19.2)
                 seed=seed,
                 quick=synthesis.quick,
-                progress=False,
+                k_bound=synthesis.bounds_gain,
+                searched=SearchedChecks(*covered.result(), worst.result()),
             )
-        )
-        # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
-        check = fresh_plant_check(
-            unc.robot,
-            unc.spec,
-            result,
-            seed=seed,
-            progress=Progress("fresh-plant check", enabled=bars, unit="state"),
-        )
-        # λ inside the guarantee (issue 19 item 3): steady and (≤ 3 joints) peak bounds.
-        lam = lambda_bound(
-            unc.robot, unc.spec, result.K, unc.samples, vertices=result.vertices, seed=seed
-        )
-        baselines = baseline_gains(unc.robot, result.vertices, result.weights)
-        checks = run_checks(
-            unc.robot,
-            unc.spec,
-            result,
-            poly,
-            cov,
-            len(unc.fresh.eta),
-            check,
-            unc.samples.n_parameter_samples,  # scenario N counts draws (issue 19.2)
-            seed=seed,
-            quick=synthesis.quick,
-            k_bound=synthesis.bounds_gain,
-            searched=searched.result(),
-        )
+    except BaseException:
+        covered.cancel()
+        raise
     design = DesignRun(unc, poly, cov, result, check, baselines, checks, lam)
     if out is not None:
         write_json(out, portable_document(design.to_dict(), design.robot, out))

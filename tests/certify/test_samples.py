@@ -72,3 +72,18 @@ def test_reduced_lower_bounds_equal_the_full_frequency_gains(rr):
         for a, b, e in zip(Acl, B1, ev)
     ]
     assert np.allclose(got, ref, rtol=1e-12, atol=0)
+
+
+def test_the_design_w_only_prunes(rr):
+    """With the design's W (which proves most models below the worst norm) the fresh-plant
+    check gives the same numbers as without it, at γ and at a level some plants exceed."""
+    from rbctrl.certify.samples import _below
+
+    robot, spec, res = rr
+    s = sample_error_models(robot, spec, 40, 10, seed=12)
+    full = check_samples(res.K, res.gamma, s.eta, s.phi, res.weights)
+    assert _below(res.K, res.W, s.eta, s.phi, res.weights, full.worst_norm).mean() > 0.5
+    for gamma in (res.gamma, 0.995 * full.worst_norm):
+        plain = check_plants(res.K, gamma, s, res.weights)
+        pruned = check_plants(res.K, gamma, s, res.weights, lyapunov=res.W)
+        assert pruned == plain
