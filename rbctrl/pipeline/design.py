@@ -314,16 +314,27 @@ def run_design(
                     **(QUICK_CUTS if synthesis.quick else {}),
                     **kwargs,
                 )
-            # The worst case beside the fresh-plant check, baselines and λ (2 cores).
-            worst = beside(
-                lambda: design_worst_case(
-                    unc.robot,
-                    unc.spec,
-                    result,
-                    poly,
-                    seed=seed,
-                    quick=synthesis.quick,
-                    progress=False,
+            # The worst case and λ's bounds (issue 19 item 3: steady and, up to 3 joints, peak)
+            # beside the fresh-plant check and the baselines (2 cores).
+            searches = beside(
+                lambda: (
+                    design_worst_case(
+                        unc.robot,
+                        unc.spec,
+                        result,
+                        poly,
+                        seed=seed,
+                        quick=synthesis.quick,
+                        progress=False,
+                    ),
+                    lambda_bound(
+                        unc.robot,
+                        unc.spec,
+                        result.K,
+                        unc.samples,
+                        vertices=result.vertices,
+                        seed=seed,
+                    ),
                 )
             )
             # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
@@ -334,11 +345,8 @@ def run_design(
                 seed=seed,
                 progress=Progress("fresh-plant check", enabled=bars, unit="state"),
             )
-            # λ inside the guarantee (issue 19 item 3): steady and (≤ 3 joints) peak bounds.
-            lam = lambda_bound(
-                unc.robot, unc.spec, result.K, unc.samples, vertices=result.vertices, seed=seed
-            )
             baselines = baseline_gains(unc.robot, result.vertices, result.weights)
+            worst, lam = searches.result()
             checks = run_checks(
                 unc.robot,
                 unc.spec,
@@ -351,7 +359,7 @@ def run_design(
                 seed=seed,
                 quick=synthesis.quick,
                 k_bound=synthesis.bounds_gain,
-                searched=SearchedChecks(*covered.result(), worst.result()),
+                searched=SearchedChecks(*covered.result(), worst),
             )
     except BaseException:
         covered.cancel()
