@@ -6,7 +6,7 @@ with two or more cores :func:`beside` starts the second half in a child made by 
 (which inherits the robot, the spec and the synthesis result, so nothing but the answer is
 pickled) and the caller runs the first; both are the same deterministic calls as in one
 process, so the answer is the same (the child's warnings are raised again in the caller).
-Where ``fork`` is unavailable, on one core, or when
+Off Linux, on one core, or when
 the child fails (its answer does not arrive), the call runs in the caller instead.
 """
 
@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import sys
 import warnings
 from collections.abc import Callable
 from typing import Generic, TypeVar
@@ -38,6 +39,16 @@ def _child(fn: Callable[[], object], conn) -> None:
         conn.close()
 
 
+def _can_fork() -> bool:
+    """Linux with ≥ 2 cores (macOS has fork, but forked children of some of its system
+    libraries crash, which is why Python starts them by spawning there)."""
+    return (
+        sys.platform.startswith("linux")
+        and "fork" in mp.get_all_start_methods()
+        and (os.cpu_count() or 1) >= 2
+    )
+
+
 class Beside(Generic[T]):
     """Handle of :func:`beside`: :meth:`result` waits for the child (or runs ``fn``)."""
 
@@ -45,7 +56,7 @@ class Beside(Generic[T]):
         self._fn = fn
         self._proc = None
         self._conn = None
-        if "fork" in mp.get_all_start_methods() and (os.cpu_count() or 1) >= 2:
+        if _can_fork():
             ctx = mp.get_context("fork")
             self._conn, send = ctx.Pipe(duplex=False)
             self._proc = ctx.Process(target=_child, args=(fn, send), daemon=True)
