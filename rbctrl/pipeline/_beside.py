@@ -1,13 +1,13 @@
 """Run one call in a forked second process while the caller works on (private).
 
-A design's certification has two independent halves: the fresh-plant check (with its
-state search) and the set coverage, worst-case search and sampled-data check. On a machine
-with two or more cores :func:`beside` starts the second half in a child made by ``fork``
-(which inherits the robot, the spec and the synthesis result, so nothing but the answer is
-pickled) and the caller runs the first; both are the same deterministic calls as in one
-process, so the answer is the same (the child's warnings are raised again in the caller).
-Off Linux, on one core, or when
-the child fails (its answer does not arrive), the call runs in the caller instead.
+Parts of a design are independent of each other: the set's coverage (100 000 independent
+draws) needs no K, so it runs beside the synthesis; the worst-case search and the λ bound
+need K but not the fresh-plant check, so they run beside it. On Linux with two or more
+cores :func:`beside` starts such a call in a child made by ``fork`` (which inherits the
+robot, the spec and the synthesis result, so nothing but the answer is pickled) while the
+caller goes on; the child makes the same deterministic calls as one process would, so the
+answer is the same (its warnings are raised again in the caller, its exception too). Off
+Linux, on one core, or when the child dies without an answer, the call runs in the caller.
 """
 
 from __future__ import annotations
