@@ -40,6 +40,7 @@ from rbctrl.certify.samples import (
 from rbctrl.certify.state_search import state_search
 from rbctrl.certify.worstcase import WorstCase, worst_case
 from rbctrl.core.progress import Progress
+from rbctrl.core.threads import single_blas_thread
 from rbctrl.uncertainty.paired import paired_error_models
 from rbctrl.uncertainty.sampling import sample_error_models
 
@@ -49,8 +50,12 @@ __all__ = [
     "COVERAGE_DRAWS",
     "POLYTOPE_COVERAGE",
     "DesignChecks",
+    "SearchedChecks",
+    "design_coverage",
+    "design_worst_case",
     "fresh_plant_check",
     "run_checks",
+    "search_checks",
     "set_coverage",
 ]
 
@@ -146,6 +151,7 @@ class DesignChecks:
         }
 
 
+@single_blas_thread
 def fresh_plant_check(
     robot, spec, result, *, seed: int = 0, n_plants: int = DEFAULT_PLANTS, progress=None
 ) -> SampleCheck:
@@ -164,10 +170,17 @@ def fresh_plant_check(
     )
     search = state_search(robot, spec, result.K, result.weights, samples)
     return check_plants(
-        result.K, result.gamma, samples, result.weights, progress=progress, search=search
+        result.K,
+        result.gamma,
+        samples,
+        result.weights,
+        progress=progress,
+        search=search,
+        lyapunov=getattr(result, "W", None),  # prunes only: the norms decide
     )
 
 
+@single_blas_thread
 def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> tuple[float, int]:
     """Share of ``count`` independent (parameter draw, state) pairs inside ``uset``.
 
@@ -182,6 +195,78 @@ def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> t
     return float(uset.frame.contains(pts).mean()), len(pts)
 
 
+@dataclass(frozen=True)
+class SearchedChecks:
+    """The searches of :func:`run_checks`, which need no fresh-plant check: the set's
+    coverage (measured on independent draws when the set has a frame, else as given) and
+    the worst case (:func:`search_checks`)."""
+
+    coverage: float
+    n_fresh: int
+    worst: WorstCase
+
+
+@single_blas_thread
+def design_coverage(
+    robot, spec, polytope, coverage: float, n_fresh: int, *, seed: int = 0, quick: bool = False
+) -> tuple[float, int]:
+    """(coverage, count) of the set: measured on :data:`COVERAGE_DRAWS` independent draws
+    (:func:`set_coverage`) when it has a frame, else ``coverage`` of ``n_fresh`` as given.
+    Independent of the synthesis, so it may run beside it."""
+    if getattr(polytope, "frame", None) is None:
+        return float(coverage), int(n_fresh)
+    return set_coverage(
+        robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
+    )
+
+
+@single_blas_thread
+def design_worst_case(
+    robot, spec, result, polytope, *, seed: int = 0, quick: bool = False, progress=None
+) -> WorstCase:
+    """The worst-case search of a design with the budget of :data:`WORST_CASE_BUDGET`."""
+    n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
+    bar = Progress("worst-case search", enabled=progress, unit="gen")
+    worst = worst_case(
+        robot,
+        spec,
+        result.K,
+        result.gamma,
+        weights=result.weights,
+        n_start=n_start,
+        maxiter=maxiter,
+        popsize=popsize,
+        seed=seed,
+        polytope=polytope,
+        progress=bar,
+        polish=polish,
+    )
+    bar.close()
+    return worst
+
+
+def search_checks(
+    robot,
+    spec,
+    result,
+    polytope,
+    coverage: float,
+    n_fresh: int,
+    *,
+    seed: int = 0,
+    quick: bool = False,
+    progress: bool | None = None,
+) -> SearchedChecks:
+    """Coverage and worst case of a design (arguments of :func:`run_checks`); independent
+    of the fresh-plant check, so they may run beside it."""
+    cov, n = design_coverage(robot, spec, polytope, coverage, n_fresh, seed=seed, quick=quick)
+    worst = design_worst_case(
+        robot, spec, result, polytope, seed=seed, quick=quick, progress=progress
+    )
+    return SearchedChecks(float(cov), int(n), worst)
+
+
+@single_blas_thread
 def run_checks(
     robot,
     spec,
@@ -196,6 +281,7 @@ def run_checks(
     quick: bool = False,
     k_bound: bool = False,
     progress: bool | None = None,
+    searched: SearchedChecks | None = None,
 ) -> DesignChecks:
     """Certificates, worst case and sampled-data check of a synthesised design.
 
@@ -211,12 +297,23 @@ def run_checks(
         seed: Seed of the worst-case search. quick: Smaller search budget.
         k_bound: Whether a gain bound added a decision variable.
         progress: Bar of the worst-case search (``None``: only on a terminal).
+        searched: :func:`search_checks` of the same arguments, when already run (e.g. in
+            a second process beside the fresh-plant check); else it runs here.
     """
-    independent = getattr(polytope, "frame", None) is not None
-    if independent:  # measured on independent draws, with its confidence interval
-        coverage, n_fresh = set_coverage(
-            robot, spec, polytope, seed=seed, count=COVERAGE_DRAWS["quick" if quick else "full"]
+    if searched is None:
+        searched = search_checks(
+            robot,
+            spec,
+            result,
+            polytope,
+            coverage,
+            n_fresh,
+            seed=seed,
+            quick=quick,
+            progress=progress,
         )
+    independent = getattr(polytope, "frame", None) is not None
+    coverage, n_fresh = searched.coverage, searched.n_fresh
     name = polytope.description if polytope.method in ("ellipsoid", "hybrid") else ""
     poly = polytope_certificate(result, coverage, n_fresh, set_name=name, independent=independent)
     sampled = sampled_certificate(check, result.gamma)
@@ -235,22 +332,5 @@ def run_checks(
         )
     else:
         scenario = scenario_certificate(result, n_build, k_bound=k_bound)
-    n_start, maxiter, popsize, polish = WORST_CASE_BUDGET["quick" if quick else "full"]
-    bar = Progress("worst-case search", enabled=progress, unit="gen")
-    worst = worst_case(
-        robot,
-        spec,
-        result.K,
-        result.gamma,
-        weights=result.weights,
-        n_start=n_start,
-        maxiter=maxiter,
-        popsize=popsize,
-        seed=seed,
-        polytope=polytope,
-        progress=bar,
-        polish=polish,
-    )
-    bar.close()
     sd = check_sampled_data(result, CONTROL_PERIOD)
-    return DesignChecks(poly, sampled, scenario, note, worst, sd)
+    return DesignChecks(poly, sampled, scenario, note, searched.worst, sd)
