@@ -29,8 +29,12 @@ if TYPE_CHECKING:
     from rbctrl.certify.checks import COVERAGE_DRAWS as COVERAGE_DRAWS
     from rbctrl.certify.checks import POLYTOPE_COVERAGE as POLYTOPE_COVERAGE
     from rbctrl.certify.checks import DesignChecks as DesignChecks
+    from rbctrl.certify.checks import SearchedChecks as SearchedChecks
+    from rbctrl.certify.checks import design_coverage as design_coverage
+    from rbctrl.certify.checks import design_worst_case as design_worst_case
     from rbctrl.certify.checks import fresh_plant_check as fresh_plant_check
     from rbctrl.certify.checks import run_checks as run_checks
+    from rbctrl.certify.checks import search_checks as search_checks
     from rbctrl.certify.checks import set_coverage as set_coverage
     from rbctrl.certify.invariant_ellipsoid import ALPHA_FRACTIONS as ALPHA_FRACTIONS
     from rbctrl.certify.invariant_ellipsoid import peak_bound as peak_bound
@@ -66,10 +70,12 @@ if TYPE_CHECKING:
     from rbctrl.certify.samples import independent_models as independent_models
     from rbctrl.certify.samples import plant_screen as plant_screen
     from rbctrl.certify.state_search import SEARCH_ITER as SEARCH_ITER
+    from rbctrl.certify.state_search import norm_gradient as norm_gradient
     from rbctrl.certify.worstcase import DEFAULT_K_SIGMA as DEFAULT_K_SIGMA
     from rbctrl.certify.worstcase import POLISH_RTOL as POLISH_RTOL
     from rbctrl.certify.worstcase import POLISH_WINDOW as POLISH_WINDOW
     from rbctrl.certify.worstcase import WorstCase as WorstCase
+    from rbctrl.certify.worstcase import plant_bodies as plant_bodies
     from rbctrl.certify.worstcase import plant_model as plant_model
     from rbctrl.certify.worstcase import searched_columns as searched_columns
     from rbctrl.certify.worstcase import worst_case as worst_case
@@ -107,6 +113,7 @@ __all__ = [
     "SampledDataCheck",
     "SampledDataWarning",
     "ScenarioCertificate",
+    "SearchedChecks",
     "WorstCase",
     "check_plants",
     "check_sampled_data",
@@ -114,12 +121,16 @@ __all__ = [
     "coverage_interval",
     "covers_text",
     "decision_variables",
+    "design_coverage",
+    "design_worst_case",
     "dhinf_norm",
     "dhinf_norm_sweep",
     "error_sentence",
     "fresh_plant_check",
     "independent_models",
+    "norm_gradient",
     "peak_bound",
+    "plant_bodies",
     "plant_model",
     "plant_screen",
     "polytope_certificate",
@@ -130,6 +141,7 @@ __all__ = [
     "sampled_epsilon",
     "scenario_certificate",
     "scenario_epsilon",
+    "search_checks",
     "searched_columns",
     "set_coverage",
     "solve_ellipsoid_sdp",
@@ -174,6 +186,7 @@ __getattr__, __dir__ = lazy_exports(
         "SampledDataCheck": "sampled_data",
         "SampledDataWarning": "sampled_data",
         "ScenarioCertificate": "certificates",
+        "SearchedChecks": "checks",
         "WorstCase": "worstcase",
         "check_plants": "samples",
         "check_sampled_data": "sampled_data",
@@ -181,12 +194,16 @@ __getattr__, __dir__ = lazy_exports(
         "coverage_interval": "certificates",
         "covers_text": "lambda_bound",
         "decision_variables": "certificates",
+        "design_coverage": "checks",
+        "design_worst_case": "checks",
         "dhinf_norm": "sampled_data",
         "dhinf_norm_sweep": "sampled_data",
         "error_sentence": "lambda_bound",
         "fresh_plant_check": "checks",
         "independent_models": "samples",
+        "norm_gradient": "state_search",
         "peak_bound": "invariant_ellipsoid",
+        "plant_bodies": "worstcase",
         "plant_model": "worstcase",
         "plant_screen": "samples",
         "polytope_certificate": "certificates",
@@ -197,6 +214,7 @@ __getattr__, __dir__ = lazy_exports(
         "sampled_epsilon": "certificates",
         "scenario_certificate": "certificates",
         "scenario_epsilon": "certificates",
+        "search_checks": "checks",
         "searched_columns": "worstcase",
         "set_coverage": "checks",
         "solve_ellipsoid_sdp": "invariant_ellipsoid",

@@ -37,6 +37,7 @@ if TYPE_CHECKING:
     from rbctrl.synthesis.norms import closed_loop as closed_loop
     from rbctrl.synthesis.norms import frequency_gains as frequency_gains
     from rbctrl.synthesis.norms import hinf_norm as hinf_norm
+    from rbctrl.synthesis.norms import hinf_peak as hinf_peak
     from rbctrl.synthesis.options import DEFAULT_SYNTHESIS as DEFAULT_SYNTHESIS
     from rbctrl.synthesis.options import SynthesisOptions as SynthesisOptions
     from rbctrl.synthesis.polish import fixed_gain_program as fixed_gain_program
@@ -82,6 +83,7 @@ __all__ = [
     "fixed_gain_program",
     "frequency_gains",
     "hinf_norm",
+    "hinf_peak",
     "in_region",
     "lmi_violations",
     "model_result",
@@ -126,6 +128,7 @@ __getattr__, __dir__ = lazy_exports(
         "fixed_gain_program": "polish",
         "frequency_gains": "norms",
         "hinf_norm": "norms",
+        "hinf_peak": "norms",
         "in_region": "regions",
         "lmi_violations": "cutting_plane",
         "model_result": "cvxpy_model",
