@@ -211,19 +211,24 @@ def error_sentence(bound: LambdaBound, gamma: float | None = None, w_peak=None) 
     disturbance (w)".
 
     Y is ``w_peak`` [rad] if given (a joint-error bound of the w channel); else only the
-    energy gain γ is certified for w, and the sentence says so.
+    energy gain γ bounds w's effect, and the sentence says so. The steady value is the
+    largest a search found over the set it names, times 1 + ``SEARCH_MARGIN``
+    (:func:`~rbctrl.certify.lambda_steady.steady_bound`), and the sentence says that too.
     """
     x = f"{bound.steady:.3g} rad at rest"
     if np.isfinite(bound.peak):
         x += f" ({bound.peak:.3g} rad peak in motion)"
     head = f"joint error <= {x} from the model mismatch (lambda)"
     if bound.covers:
-        head += f" over {bound.covers}"
+        head += (
+            f" (the largest found by a search, with a {100 * SEARCH_MARGIN:g} % margin, over "
+            f"{bound.covers})"
+        )
     if w_peak is not None:
         return f"{head}; <= {float(np.max(w_peak)):.3g} rad from the disturbance (w)"
     if gamma is not None:
         return (
             f"{head}; from the disturbance (w) only the energy gain ||z||_2 <= {gamma:.4g} "
-            "||w||_2 is certified (no joint-error bound in rad)"
+            "||w||_2 (no joint-error bound in rad)"
         )
     return f"{head}; the disturbance (w) is not bounded here"
