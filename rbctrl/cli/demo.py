@@ -117,7 +117,7 @@ def run_demo(
         )  # the same seed as every other draw of this run
         plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
     _say("[4/5] animation")
-    anim = run_animate(out, out / "animation.html", package_dirs=dirs)
+    anim = run_animate(out, out / "animation.html", design=sim.design)  # verified once above
     _say("[5/5] report")
     sections = _sections(unc, design, sim, is_rr, out)
     summary = summary_items(

@@ -271,7 +271,7 @@ def run_animate(
     results_dir: str | os.PathLike[str],
     out: str | os.PathLike[str],
     *,
-    design: str | os.PathLike[str] | None = None,
+    design: str | os.PathLike[str] | LoadedDesign | None = None,
     experiment: str | None = None,
     fps: float = 30.0,
     package_dirs: Sequence[str | os.PathLike[str]] | None = None,
@@ -281,7 +281,9 @@ def run_animate(
     The circle is shown with its reference path when it was simulated, else the first
     experiment found; Monte Carlo plants become translucent ghosts of the step.
     ``package_dirs`` allows package folders given explicitly (as ``--package-dir``) when
-    the design records them (:func:`rbctrl.files.design_file.load_design`).
+    the design records them (:func:`rbctrl.files.design_file.load_design`). ``design`` may
+    be the design already loaded (as :func:`run_simulate` returns it): it is not read and
+    re-verified a second time.
     """
     from rbctrl.viz.animation import Track, export_animation
 
@@ -290,12 +292,15 @@ def run_animate(
     name = results.get("design", "design.json")
     if not isinstance(name, str) or not 0 < len(name) <= 4096 or not name.isprintable():
         raise DesignFileError(f"{folder / 'results.json'}: 'design' must name the design file")
-    design_path = Path(design) if design else folder / name
-    if not design_path.is_file():
-        raise DesignFileError(
-            f"no design.json beside {folder} (pass design=...)", value=str(design_path)
-        )
-    loaded = load_design(design_path, package_dirs=package_dirs)
+    if isinstance(design, LoadedDesign):
+        loaded = design
+    else:
+        design_path = Path(design) if design else folder / name
+        if not design_path.is_file():
+            raise DesignFileError(
+                f"no design.json beside {folder} (pass design=...)", value=str(design_path)
+            )
+        loaded = load_design(design_path, package_dirs=package_dirs)
     data = read_npz(folder / "trajectories.npz", what="trajectories")  # sizes capped first
     keys = set(data)
     robot = loaded.robot

@@ -117,6 +117,25 @@ def test_animation_from_results(sim_dir):
     assert data["circle/hinf/q"].shape[1] == 2
 
 
+def test_animation_of_a_loaded_design_does_not_read_it_again(design_path, sim_dir, monkeypatch):
+    """Given the design already loaded, the replay does not load (and re-verify) the design
+    file a second time, and writes the same page as the replay that reads it."""
+    import rbctrl.pipeline.simulate as simulate_module
+    from rbctrl.files.design_file import load_design
+
+    folder = sim_dir[0]
+    loaded = load_design(design_path)
+    read_again = run_animate(folder, folder / "read.html")
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the design was loaded again")
+
+    monkeypatch.setattr(simulate_module, "load_design", refuse)
+    given = run_animate(folder, folder / "given.html", design=loaded)
+    assert given.size_bytes == read_again.size_bytes
+    assert (folder / "given.html").read_bytes() == (folder / "read.html").read_bytes()
+
+
 def test_claims_and_outcome_are_per_joint(sim_dir):
     """results.json carries each claim's per-joint values and verdict and the outcome."""
     res = json.loads((sim_dir[0] / "results.json").read_text())

@@ -31,8 +31,8 @@ def test_all_figures_are_png(rr, tmp_path):
 
 
 def test_figures_are_drawn_once_at_their_full_size(rr, tmp_path):
-    """Every figure is in constrained layout and its PNG is figsize × DPI pixels: saved in
-    one pass, not re-cropped by a second tight-bounding-box draw."""
+    """Every figure has fixed margins (no layout engine) and its PNG is figsize × DPI
+    pixels: saved in one pass, not re-cropped by a second tight-bounding-box draw."""
     import struct
 
     from rbctrl.control.baselines import PAPER_K
@@ -45,8 +45,34 @@ def test_figures_are_drawn_once_at_their_full_size(rr, tmp_path):
         plots.disturbance_torque_figure(dist),
         plots.step_figure(run_step(rr, g, duration=0.1)),
     ):
-        assert fig.get_layout_engine() is not None
+        assert fig.get_layout_engine() is None
         path = plots._save(fig, tmp_path / "f.png")
         w, h = struct.unpack(">II", path.read_bytes()[16:24])
         fw, fh = fig.get_size_inches() * plots.DPI
         assert (w, h) == (round(fw), round(fh))
+
+
+def test_fixed_margins_keep_every_label_inside_the_figure(rr):
+    """With margins fixed in inches, every title, axis label and tick label of every figure
+    lies inside the figure, and no two axes overlap."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    g = {"hinf": PAPER_K, "pd": pd_gains(2)}
+    dist = run_disturbance(rr, g, duration=0.1)
+    for fig in (
+        plots.circle_figure(run_circle(rr, g, turns=0.05), rr),
+        plots.disturbance_torque_figure(dist),
+        plots.disturbance_error_figure(dist),
+        plots.step_figure(run_step(rr, g, duration=0.1)),
+    ):
+        renderer = FigureCanvasAgg(fig).get_renderer()
+        fig.draw(renderer)
+        page = fig.bbox
+        for ax in fig.axes:  # the drawn ticks, labels, title and legend of the axes
+            bb = ax.get_tightbbox(renderer)
+            assert page.x0 - 0.5 <= bb.x0 and bb.x1 <= page.x1 + 0.5, ax.get_ylabel()
+            assert page.y0 - 0.5 <= bb.y0 and bb.y1 <= page.y1 + 0.5, ax.get_ylabel()
+        boxes = [ax.get_position() for ax in fig.axes]
+        for i, a in enumerate(boxes):
+            for b in boxes[i + 1 :]:
+                assert not a.overlaps(b)
