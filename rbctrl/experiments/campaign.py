@@ -29,7 +29,15 @@ from rbctrl.core.progress import Progress
 from rbctrl.core.threads import pin_blas_to_one_thread
 from rbctrl.errors import InvalidInputError
 
-__all__ = ["PlantSpec", "cached_robot", "run_campaign", "sample_mass_plants", "worker_pool"]
+__all__ = [
+    "Campaign",
+    "PlantSpec",
+    "cached_robot",
+    "run_campaign",
+    "sample_mass_plants",
+    "start_campaign",
+    "worker_pool",
+]
 
 
 @dataclass(frozen=True)
@@ -184,6 +192,75 @@ def worker_pool(max_workers: int | None = None, *, robots: Sequence[PlantSpec] =
     )
 
 
+class Campaign:
+    """A campaign whose jobs are submitted and running: :meth:`result` waits for them.
+
+    Made by :func:`start_campaign`. Between the two calls the caller's thread is free (the
+    default pool's workers run the jobs), so other work of the same run overlaps them.
+    """
+
+    def __init__(self, executor: Executor | None, own: bool, futures: dict, sizes: list) -> None:
+        self._executor, self._own, self._futures, self._sizes = executor, own, futures, sizes
+
+    def cancel(self) -> None:
+        """Cancel the jobs not yet started (and shut the default pool down)."""
+        for fut in self._futures:
+            fut.cancel()
+        if self._own and self._executor is not None:
+            self._executor.shutdown(wait=False, cancel_futures=True)
+
+    def result(self, *, progress: bool | None = None, label: str = "campaign") -> list:
+        """The results in job order (the first job's error is raised here)."""
+        if not self._sizes:
+            return []
+        jobs = sum(self._sizes)
+        bar, done = Progress(label, enabled=progress, unit="job"), 0
+        out: list = [None] * len(self._sizes)
+        try:
+            for fut in as_completed(self._futures):
+                i = self._futures[fut]
+                out[i] = fut.result()
+                done += self._sizes[i]
+                bar(done, jobs)
+        finally:
+            if self._own and self._executor is not None:
+                self._executor.shutdown(wait=True, cancel_futures=True)
+        return [r for chunk in out for r in chunk]
+
+
+def start_campaign(
+    task: Callable,
+    jobs: Sequence,
+    *,
+    executor: Executor | None = None,
+    max_workers: int | None = None,
+    chunksize: int = 1,
+    robots: Sequence[PlantSpec] = (),
+) -> Campaign:
+    """Submit every job of :func:`run_campaign` (same arguments) and return at once.
+
+    The default pool's workers are forked here, in the calling thread, at the first
+    submission (before the pool starts its own threads).
+    """
+    jobs = list(jobs)
+    if int(chunksize) != chunksize or chunksize < 1:
+        raise InvalidInputError(f"chunksize must be a positive integer, got {chunksize!r}")
+    chunks = [jobs[i : i + chunksize] for i in range(0, len(jobs), int(chunksize))]
+    if not chunks:
+        return Campaign(None, False, {}, [])
+    own = executor is None
+    if executor is None:
+        executor = worker_pool(min(max_workers or os.cpu_count() or 1, len(chunks)), robots=robots)
+    try:
+        submit = executor.submit
+        futures = {submit(_run_chunk, task, c): i for i, c in enumerate(chunks)}
+    except BaseException:
+        if own:
+            executor.shutdown(wait=True, cancel_futures=True)
+        raise
+    return Campaign(executor, own, futures, [len(c) for c in chunks])
+
+
 def run_campaign(
     task: Callable,
     jobs: Sequence,
@@ -209,25 +286,7 @@ def run_campaign(
         robots: Robots the jobs build (their nominal models are built once per worker of
             the default pool).
     """
-    jobs = list(jobs)
-    if int(chunksize) != chunksize or chunksize < 1:
-        raise InvalidInputError(f"chunksize must be a positive integer, got {chunksize!r}")
-    chunks = [jobs[i : i + chunksize] for i in range(0, len(jobs), int(chunksize))]
-    if not chunks:
-        return []
-    bar, done = Progress(label, enabled=progress, unit="job"), 0
-    own = executor is None
-    if own:
-        executor = worker_pool(min(max_workers or os.cpu_count() or 1, len(chunks)), robots=robots)
-    try:
-        futures = {executor.submit(_run_chunk, task, chunk): i for i, chunk in enumerate(chunks)}
-        out: list = [None] * len(chunks)
-        for fut in as_completed(futures):
-            i = futures[fut]
-            out[i] = fut.result()
-            done += len(chunks[i])
-            bar(done, len(jobs))
-    finally:
-        if own:
-            executor.shutdown(wait=True, cancel_futures=True)
-    return [r for chunk in out for r in chunk]
+    started = start_campaign(
+        task, jobs, executor=executor, max_workers=max_workers, chunksize=chunksize, robots=robots
+    )
+    return started.result(progress=progress, label=label)

@@ -17,14 +17,14 @@ import numpy as np
 
 from rbctrl.control.controller import ComputedTorque
 from rbctrl.errors import DivergenceError
-from rbctrl.experiments.campaign import PlantSpec, run_campaign, sample_mass_plants
+from rbctrl.experiments.campaign import Campaign, PlantSpec, sample_mass_plants, start_campaign
 from rbctrl.experiments.claims import LEFT_RANGE, Divergence, left_range
 from rbctrl.experiments.metrics import Metrics, compute_metrics
 from rbctrl.experiments.setup import build_controllers, jsonable, start_or, step_goal
 from rbctrl.simulation.simulator import simulate
 from rbctrl.simulation.trajectories import JointStep
 
-__all__ = ["MonteCarloResult", "run_monte_carlo"]
+__all__ = ["MonteCarloResult", "PendingMonteCarlo", "run_monte_carlo", "start_monte_carlo"]
 
 
 @dataclass(frozen=True)
@@ -117,6 +117,65 @@ def run_monte_carlo(
     friction="stick_slip",
 ) -> MonteCarloResult:
     """Step responses of ``n_plants`` mass-perturbed plants (Fig. 7), on an executor."""
+    return start_monte_carlo(
+        robot,
+        gains,
+        n_plants=n_plants,
+        spread=spread,
+        distribution=distribution,
+        seed=seed,
+        q0=q0,
+        goal=goal,
+        duration=duration,
+        dt=dt,
+        keep_every=keep_every,
+        executor=executor,
+        max_workers=max_workers,
+        chunksize=chunksize,
+        saturate=saturate,
+        friction=friction,
+    ).result(progress=progress)
+
+
+@dataclass(frozen=True)
+class PendingMonteCarlo:
+    """A Monte Carlo campaign submitted by :func:`start_monte_carlo`; :meth:`result` waits
+    for its plants and assembles the :class:`MonteCarloResult`."""
+
+    campaign: Campaign
+    names: list
+    specs: list
+    settings: dict
+    t: np.ndarray
+    goal: np.ndarray
+
+    def result(self, *, progress=None) -> MonteCarloResult:
+        """The :class:`MonteCarloResult` (the same as :func:`run_monte_carlo` returns)."""
+        out = self.campaign.result(progress=progress, label="monte carlo")
+        return _assemble(out, self.names, self.specs, self.settings, self.t, self.goal)
+
+
+def start_monte_carlo(
+    robot,
+    gains,
+    *,
+    n_plants=20,
+    spread=0.01,
+    distribution="normal",
+    seed=0,
+    q0=None,
+    goal=None,
+    duration=5.0,
+    dt=1e-3,
+    keep_every=10,
+    executor=None,
+    max_workers=None,
+    chunksize=1,
+    saturate=False,
+    friction="stick_slip",
+) -> PendingMonteCarlo:
+    """Submit the plants of :func:`run_monte_carlo` (same arguments but ``progress``) and
+    return at once: the caller's thread is free while the workers run them."""
     q0 = start_or(robot, q0)
     goal = step_goal(robot, q0) if goal is None else np.asarray(goal, float)
     names = list(build_controllers(robot, gains, saturate))
@@ -141,17 +200,30 @@ def run_monte_carlo(
         )
         for s, sd in zip(specs, seeds)
     ]
-    out = run_campaign(
+    campaign = start_campaign(
         _mc_task,
         jobs,
         executor=executor,
         max_workers=max_workers,
         chunksize=chunksize,
-        progress=progress,
-        label="monte carlo",
         robots=(base,),
     )
     t = (np.arange(round(duration / dt) + 1) * dt)[::keep_every]
+    settings = {
+        "n_plants": n_plants,
+        "spread": spread,
+        "distribution": distribution,
+        "seed": seed,
+        "q0": q0,
+        "goal": goal,
+        "duration_s": duration,
+        "dt_s": dt,
+    }
+    return PendingMonteCarlo(campaign, names, specs, settings, t, goal)
+
+
+def _assemble(out, names, specs, settings, t, goal) -> MonteCarloResult:
+    """The :class:`MonteCarloResult` of the plants' outputs ``out`` (in plant order)."""
     diverged = {}
     for n in names:
         bad = [(k, o[n][1]) for k, o in enumerate(out) if o[n][0] is None]
@@ -164,16 +236,6 @@ def run_monte_carlo(
     names = [n for n in names if n not in diverged]
     q = {n: np.stack([o[n][0] for o in out]) for n in names}
     metrics = {n: Metrics.aggregate([Metrics.from_dict(o[n][1]) for o in out], q[n]) for n in names}
-    settings = {
-        "n_plants": n_plants,
-        "spread": spread,
-        "distribution": distribution,
-        "seed": seed,
-        "q0": q0,
-        "goal": goal,
-        "duration_s": duration,
-        "dt_s": dt,
-    }
     masses = tuple(dict(s.mass_scale) for s in specs)
     q_ref = np.tile(goal, (t.size, 1))
     return MonteCarloResult(t, q, q_ref, masses, metrics, settings, diverged=diverged)

@@ -18,19 +18,18 @@ import numpy as np
 
 from rbctrl.control.named import Controller, gains
 from rbctrl.errors import SimulationError
-from rbctrl.experiments.montecarlo import MonteCarloResult
+from rbctrl.experiments.montecarlo import MonteCarloResult, PendingMonteCarlo, start_monte_carlo
 from rbctrl.experiments.options import DEFAULT_EXPERIMENT, ExperimentOptions
 from rbctrl.experiments.scaling import start_pose
 from rbctrl.experiments.scenarios import (
     ExperimentResult,
     run_circle,
     run_disturbance,
-    run_monte_carlo,
     run_step,
 )
 from rbctrl.model.robot import Robot
 
-__all__ = ["EXPERIMENTS", "check_experiment", "run_one"]
+__all__ = ["EXPERIMENTS", "check_experiment", "run_one", "start_montecarlo"]
 
 #: The experiments, in the paper's order.
 EXPERIMENTS = ("step", "circle", "disturbance", "montecarlo")
@@ -88,6 +87,9 @@ def run_one(
         Controllers that are not :class:`Controller` values or share a name.
     """
     check_experiment(experiment)
+    if experiment == "montecarlo":
+        pending = start_montecarlo(robot, controllers, options, executor=executor)
+        return pending.result(progress=progress)
     named = gains(controllers)
     seed = options.seed
     q0 = start_pose(robot, seed=seed)
@@ -100,17 +102,27 @@ def run_one(
 
             extra["noise"] = SensorNoise(options.noise, 10 * options.noise)
         return run_circle(robot, named, q0=q0, turns=options.turns, seed=seed, **extra)
-    if experiment == "disturbance":
-        return run_disturbance(
-            robot, named, q0=q0, duration=options.disturbance_duration, seed=seed
-        )
-    return run_monte_carlo(
+    return run_disturbance(robot, named, q0=q0, duration=options.disturbance_duration, seed=seed)
+
+
+def start_montecarlo(
+    robot: Robot,
+    controllers: Sequence[Controller],
+    options: ExperimentOptions = DEFAULT_EXPERIMENT,
+    *,
+    executor: Executor | None = None,
+) -> PendingMonteCarlo:
+    """Submit the ``"montecarlo"`` experiment of :func:`run_one` and return at once (its
+    ``result()`` is what :func:`run_one` returns), so that the other experiments of a run
+    overlap the Monte Carlo plants."""
+    named = gains(controllers)
+    q0 = start_pose(robot, seed=options.seed)
+    return start_monte_carlo(
         robot,
         named,
         n_plants=options.plants,
         q0=np.asarray(q0, float),
-        seed=seed,
+        seed=options.seed,
         duration=options.step_duration,
         executor=executor,
-        progress=progress,
     )

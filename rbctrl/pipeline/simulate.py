@@ -25,11 +25,12 @@ from rbctrl.core.readers import read_npz
 from rbctrl.errors import DesignFileError, RbctrlError
 from rbctrl.experiments.claims import claims
 from rbctrl.experiments.metrics import Metrics
+from rbctrl.experiments.montecarlo import PendingMonteCarlo
 from rbctrl.experiments.options import DEFAULT_EXPERIMENT, ExperimentOptions
 from rbctrl.experiments.scaling import start_pose
 from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
-from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one
+from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
 
 if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are written
     from rbctrl.experiments.montecarlo import MonteCarloResult
@@ -91,38 +92,47 @@ def run_simulate(
     exps: dict = {}
     from rbctrl.core.progress import Progress
 
-    bar = Progress("experiments", enabled=None if verbose else False, unit="exp")
-    todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
-    for i, name in enumerate(todo):
-        bar(i, len(todo), running=name)
-        exps[name] = _guarded(name, partial(run_one, robot, name, controllers, options))
-    if todo:
-        bar(len(todo), len(todo))
-    if "montecarlo" in wanted:
-        exps["monte_carlo"] = _guarded(
+    pending = None
+    if "montecarlo" in wanted:  # submitted first: its plants run while the rest runs here
+        pending = _guarded(
             "monte_carlo",
-            partial(
-                run_one,
-                robot,
-                "montecarlo",
-                controllers,
-                options,
-                executor=executor,
-                progress=verbose,
-            ),
+            partial(start_montecarlo, robot, controllers, options, executor=executor),
         )
+    try:
+        bar = Progress("experiments", enabled=None if verbose else False, unit="exp")
+        todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
+        for i, name in enumerate(todo):
+            bar(i, len(todo), running=name)
+            exps[name] = _guarded(name, partial(run_one, robot, name, controllers, options))
+        if todo:
+            bar(len(todo), len(todo))
+        if out is not None:
+            _figures(Path(out), robot, exps)
+        pickup, pickup_error = None, None
+        payload = (loaded.data.get("uncertainty") or {}).get("payload")
+        if payload and experiment == "all":
+            try:
+                pickup = _run_pickup(robot, loaded.gains, payload, options)
+            except RbctrlError as exc:  # no experiment's failure stops the report
+                pickup_error = f"pickup: could not run ({exc.message})"
+    except BaseException:
+        if isinstance(pending, PendingMonteCarlo):
+            pending.campaign.cancel()
+        raise
+    if isinstance(pending, PendingMonteCarlo):
+        exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
+    elif pending is not None:
+        exps["monte_carlo"] = pending  # it could not start: the reason
     results = _results(loaded, exps, options)
-    pickup = None
-    payload = (loaded.data.get("uncertainty") or {}).get("payload")
-    if payload and experiment == "all":
-        try:
-            pickup = _run_pickup(robot, loaded.gains, payload, options)
-            results["pickup"] = pickup.to_dict()
-        except RbctrlError as exc:  # no experiment's failure stops the report
-            results["outcome"]["messages"].append(f"pickup: could not run ({exc.message})")
+    if pickup is not None:
+        results["pickup"] = pickup.to_dict()
+    if pickup_error is not None:
+        results["outcome"]["messages"].append(pickup_error)
     if out is not None:
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
-        _write(Path(out), robot, exps, {**results, "design": design_file})
+        if "monte_carlo" in exps:
+            _figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
+        _write(Path(out), exps, {**results, "design": design_file})
         if pickup is not None:
             from rbctrl.experiments.pickup import plot_pickup
 
@@ -225,7 +235,8 @@ def _results(loaded: LoadedDesign, exps: dict, options: ExperimentOptions) -> di
     }
 
 
-def _write(out: Path, robot: Robot, exps: dict, results: dict) -> None:
+def _figures(out: Path, robot: Robot, exps: dict) -> None:
+    """``out/figures/*.png`` of the experiments ``exps`` (name → result) that drew something."""
     from rbctrl.report.plots import (
         plot_circle,
         plot_disturbance_error,
@@ -250,6 +261,10 @@ def _write(out: Path, robot: Robot, exps: dict, results: dict) -> None:
             plot_circle(exp, robot, figs / "circle.png")
         for fname, fn in plotters.get(name, []):
             fn(exp, figs / fname)
+
+
+def _write(out: Path, exps: dict, results: dict) -> None:
+    """``trajectories.npz`` (the motion the animation replays) and ``results.json``."""
     arrays = {}
     for name, exp in exps.items():
         if name == "monte_carlo" and hasattr(exp, "q"):
