@@ -11,6 +11,7 @@ import os
 import sys
 import time
 from concurrent.futures import Executor
+from contextlib import ExitStack
 from pathlib import Path
 
 import numpy as np
@@ -18,8 +19,11 @@ import numpy as np
 from rbctrl.control.baselines import is_paper_arm
 from rbctrl.control.paper import TABLE2, TABLE3
 from rbctrl.core.io import read_json, write_json
+from rbctrl.errors import DesignFileError, RbctrlError
+from rbctrl.experiments.campaign import PlantSpec, worker_pool
 from rbctrl.experiments.options import ExperimentOptions
-from rbctrl.files.design_file import load_design
+from rbctrl.files.design_file import LoadedDesign, load_design, read_design_json
+from rbctrl.files.schema import check_schema
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline.design import DesignRun, run_design
 from rbctrl.pipeline.simulate import SimulationRun, run_animate, run_simulate
@@ -99,25 +103,34 @@ def run_demo(
     _say(design.summary())
     _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
     # the package folders this run was given (on the command line) may be read back
-    dirs = list(unc.robot.package_dirs)
-    sim = run_simulate(
-        load_design(out / "design.json", package_dirs=dirs),
-        options=ExperimentOptions(plants=6 if quick else 20, seed=seed, quick=quick),
-        out=out,
-        verbose=True,
-        executor=executor,
-    )
-    if unc.spec.payload is not None:  # γ against the payload mass, rbctrl's K and PD
-        from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
+    dirs = [str(d) for d in unc.robot.package_dirs]
+    with ExitStack() as stack:
+        if executor is None:  # one pool for the Monte Carlo plants and the file's check
+            executor = stack.enter_context(worker_pool(robots=(PlantSpec.of(unc.robot),)))
+        # design.json is read back and re-verified (load_design) in a worker while the
+        # experiments run here on the gains it holds; a file it refuses stops the demo below
+        verdict = executor.submit(verify_design_file, str(out / "design.json"), dirs)
+        sim = run_simulate(
+            _written_design(out / "design.json", unc.robot),
+            options=ExperimentOptions(plants=6 if quick else 20, seed=seed, quick=quick),
+            out=out,
+            verbose=True,
+            executor=executor,
+        )
+        if unc.spec.payload is not None:  # γ against the payload mass, rbctrl's K and PD
+            from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
 
-        res = design.result
-        gains = {k: v for k, v in sim.design.gains.items() if k in ("hinf", "pd")}
-        sweep = payload_sweep(
-            unc.robot, unc.spec, gains, gamma=res.gamma, weights=res.weights, seed=seed
-        )  # the same seed as every other draw of this run
-        plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
-    _say("[4/5] animation")
-    anim = run_animate(out, out / "animation.html", design=sim.design)  # verified once above
+            res = design.result
+            gains = {k: v for k, v in sim.design.gains.items() if k in ("hinf", "pd")}
+            sweep = payload_sweep(
+                unc.robot, unc.spec, gains, gamma=res.gamma, weights=res.weights, seed=seed
+            )  # the same seed as every other draw of this run
+            plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
+        _say("[4/5] animation")
+        anim = run_animate(out, out / "animation.html", design=sim.design)
+        refused = verdict.result()
+    if refused is not None:
+        raise DesignFileError(refused)
     _say("[5/5] report")
     sections = _sections(unc, design, sim, is_rr, out)
     summary = summary_items(
@@ -137,6 +150,26 @@ def run_demo(
     write_json(out / "demo.json", {"summary": summary, "animation_bytes": anim.size_bytes})
     _say(f"done in {time.perf_counter() - t0:.1f} s")
     return out
+
+
+def verify_design_file(path: str, package_dirs: list[str]) -> str | None:
+    """Read a design file back as ``rbctrl simulate`` would (:func:`load_design`: schema,
+    robot, every claim recomputed): None if it holds, else the line that refuses it
+    (module-level and returning a string, so that a worker process can run it)."""
+    try:
+        load_design(path, package_dirs=package_dirs)
+    except RbctrlError as exc:
+        return exc.message
+    return None
+
+
+def _written_design(path: Path, robot: Robot) -> LoadedDesign:
+    """The design this run has just written, with the gains as the file holds them (its
+    schema checked) and the robot it was designed for; the claims are re-verified by
+    :func:`verify_design_file`."""
+    data = read_design_json(path)
+    gains, _, _ = check_schema(path, data, data["robot"]["nv"])
+    return LoadedDesign(robot, gains, data, path.absolute())
 
 
 def _sections(

@@ -86,3 +86,31 @@ def test_demo_ends_with_the_claims_table_simulate_prints(tmp_path, capsys, monke
     printed = capsys.readouterr().out
     assert printed == summary_table(results) + f"\nreport: {out / 'report.html'}\n"
     assert verdict.upper() in printed and "circle_tracking" in printed
+
+
+def test_the_written_design_is_the_file_and_its_check_is_load_design(rr_design):
+    """The demo simulates the gains its design.json holds (as load_design reads them), and
+    the check it runs in a worker accepts that file and refuses it once a claim is edited,
+    with load_design's own line."""
+    import numpy as np
+
+    from rbctrl.cli.demo import _written_design, verify_design_file
+    from rbctrl.errors import DesignFileError
+    from rbctrl.files.design_file import load_design
+
+    run, path = rr_design
+    loaded = load_design(path)
+    written = _written_design(path, run.robot)
+    assert list(written.gains) == list(loaded.gains)
+    for name, K in loaded.gains.items():
+        assert np.array_equal(written.gains[name], K)
+    assert written.data == loaded.data and written.path == loaded.path
+    assert verify_design_file(str(path), []) is None
+    data = json.loads(path.read_text())
+    data["controller"]["gamma"] *= 0.5  # below the worst vertex norm
+    bad = path.parent / "edited.json"  # beside it: the same relative robot paths
+    bad.write_text(json.dumps(data))
+    with pytest.raises(DesignFileError, match="gamma") as exc:
+        load_design(bad)
+    assert verify_design_file(str(bad), []) == exc.value.message
+    bad.unlink()
