@@ -18,7 +18,15 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["import_rows", "pytest_row", "rbctrl_command", "run_child", "show_command", "user_rows"]
+__all__ = [
+    "demo_stages",
+    "import_rows",
+    "pytest_row",
+    "rbctrl_command",
+    "run_child",
+    "show_command",
+    "user_rows",
+]
 
 
 def rbctrl_command() -> list[str]:
@@ -60,16 +68,33 @@ def show_command(cmd: list[str]) -> str:
     return " ".join(Path(a).name if os.path.isabs(a) else a for a in cmd)
 
 
+def demo_stages(folder: Path) -> dict | None:
+    """The stage times an ``rbctrl demo`` run wrote into ``<out>/demo.json`` under ``folder``
+    (wall and main-process CPU [s] of uncertainty, design, simulation, animation, report;
+    the simulation's wall split into experiments, Monte Carlo wait, figures and files), or
+    None when no demo ran there."""
+    import json
+
+    for path in sorted(folder.glob("*/demo.json")):
+        stages = json.loads(path.read_text()).get("stages")
+        if isinstance(stages, dict):
+            return stages
+    return None
+
+
 def _row(name: str, cmd: list[str], repeats: int = 1, cwd: Path | None = None) -> dict:
-    """One command, best of ``repeats`` fresh runs, in ``cwd`` or else an empty folder."""
+    """One command, best of ``repeats`` fresh runs, in ``cwd`` or else an empty folder; a
+    demo's row carries the stage times of its best run (:func:`demo_stages`)."""
     load0 = _load()
     best: dict | None = None
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as tmp:
             res = run_child(cmd, cwd=cwd or Path(tmp))
+            res["stages"] = demo_stages(cwd or Path(tmp))
         if best is None or res["wall_s"] < best["wall_s"]:
             best = res
     assert best is not None
+    extra = {"stages": best["stages"]} if best["stages"] else {}
     return {
         "name": name,
         "value": best["wall_s"],
@@ -79,6 +104,7 @@ def _row(name: str, cmd: list[str], repeats: int = 1, cwd: Path | None = None) -
         "max_rss_mb": best["max_rss_mb"],
         "command": show_command(cmd),
         "load_before_after": [load0, _load()],
+        **extra,
     }
 
 

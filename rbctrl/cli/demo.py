@@ -73,6 +73,21 @@ def _say(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
 
 
+class StageClock:
+    """Wall time and this process's CPU time [s] of each stage of a run, in order (the CPU
+    of worker processes, e.g. the Monte Carlo plants, is not counted)."""
+
+    def __init__(self) -> None:
+        self.stages: dict[str, dict[str, float]] = {}
+        self._wall, self._cpu = time.perf_counter(), time.process_time()
+
+    def lap(self, name: str) -> None:
+        """Close the stage ``name`` (it began at the previous lap, or at the start)."""
+        wall, cpu = time.perf_counter(), time.process_time()
+        self.stages[name] = {"wall_s": wall - self._wall, "cpu_s": cpu - self._cpu}
+        self._wall, self._cpu = wall, cpu
+
+
 def run_demo(
     *,
     robot: Robot | str = "rr_planar",
@@ -89,17 +104,20 @@ def run_demo(
     quick = quick or bool(os.environ.get("RBCTRL_QUICK"))
     out = Path(out)
     t0 = time.perf_counter()
+    clock = StageClock()
     sampling = (QUICK_SAMPLING if quick else SamplingOptions()).with_seed(seed)
     _say(
         f"[1/5] Monte Carlo of the error models: {sampling.n_parameters} parameter samples x "
         f"{sampling.n_states} states"
     )
     unc = run_uncertainty(robot, uncertainty=uncertainty, sampling=sampling, verbose=True)
+    clock.lap("uncertainty")
     is_rr = is_paper_arm(unc.robot)
     _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
     design = run_design(
         unc.robot, unc=unc, synthesis=SynthesisOptions(quick=quick), out=out / "design.json"
     )
+    clock.lap("design")
     _say(design.summary())
     _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
     # the package folders this run was given (on the command line) may be read back
@@ -126,9 +144,12 @@ def run_demo(
                 unc.robot, unc.spec, gains, gamma=res.gamma, weights=res.weights, seed=seed
             )  # the same seed as every other draw of this run
             plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
+        clock.lap("simulation")
         _say("[4/5] animation")
         anim = run_animate(out, out / "animation.html", design=sim.design)
+        clock.lap("animation")
         refused = verdict.result()
+        clock.lap("design file check (wait)")
     if refused is not None:
         raise DesignFileError(refused)
     _say("[5/5] report")
@@ -147,7 +168,12 @@ def run_demo(
         summary=summary,
         animation="animation.html",
     )
-    write_json(out / "demo.json", {"summary": summary, "animation_bytes": anim.size_bytes})
+    clock.lap("report")
+    stages = {**clock.stages, "simulation_parts_wall_s": sim.seconds}
+    write_json(
+        out / "demo.json",
+        {"summary": summary, "animation_bytes": anim.size_bytes, "stages": stages},
+    )
     _say(f"done in {time.perf_counter() - t0:.1f} s")
     return out
 

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import io
 import os
+import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -57,11 +58,17 @@ COLORS = {"hinf": (0.15, 0.35, 0.8), "pd": (0.85, 0.3, 0.1), "paper": (0.2, 0.6,
 
 @dataclass(frozen=True)
 class SimulationRun:
-    """Experiments of one design: their results and the JSON written for them."""
+    """Experiments of one design: their results and the JSON written for them.
+
+    ``seconds``: wall time [s] of this process in the experiments (``"experiments"``: step,
+    circle, disturbance and the pick-up), waiting for the Monte Carlo plants
+    (``"monte_carlo_wait"``) and writing figures (``"figures"``) and files (``"files"``).
+    """
 
     design: LoadedDesign
     experiments: dict
     results: dict
+    seconds: dict = field(default_factory=dict)
 
 
 def run_simulate(
@@ -92,6 +99,15 @@ def run_simulate(
     exps: dict = {}
     from rbctrl.core.progress import Progress
 
+    clock = {"experiments": 0.0, "monte_carlo_wait": 0.0, "figures": 0.0, "files": 0.0}
+    t = time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal t
+        now = time.perf_counter()
+        clock[name] += now - t
+        t = now
+
     pending = None
     if "montecarlo" in wanted:  # submitted first: its plants run while the rest runs here
         pending = _guarded(
@@ -106,8 +122,10 @@ def run_simulate(
             exps[name] = _guarded(name, partial(run_one, robot, name, controllers, options))
         if todo:
             bar(len(todo), len(todo))
+        lap("experiments")
         if out is not None:
             _figures(Path(out), robot, exps)
+        lap("figures")
         pickup, pickup_error = None, None
         payload = (loaded.data.get("uncertainty") or {}).get("payload")
         if payload and experiment == "all":
@@ -115,6 +133,7 @@ def run_simulate(
                 pickup = _run_pickup(robot, loaded.gains, payload, options)
             except RbctrlError as exc:  # no experiment's failure stops the report
                 pickup_error = f"pickup: could not run ({exc.message})"
+        lap("experiments")
     except BaseException:
         if isinstance(pending, PendingMonteCarlo):
             pending.campaign.cancel()
@@ -123,6 +142,7 @@ def run_simulate(
         exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
     elif pending is not None:
         exps["monte_carlo"] = pending  # it could not start: the reason
+    lap("monte_carlo_wait")
     results = _results(loaded, exps, options)
     if pickup is not None:
         results["pickup"] = pickup.to_dict()
@@ -132,12 +152,14 @@ def run_simulate(
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
         if "monte_carlo" in exps:
             _figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
-        _write(Path(out), exps, {**results, "design": design_file})
         if pickup is not None:
             from rbctrl.experiments.pickup import plot_pickup
 
             plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
-    return SimulationRun(loaded, exps, results)
+        lap("figures")
+        _write(Path(out), exps, {**results, "design": design_file})
+        lap("files")
+    return SimulationRun(loaded, exps, results, clock)
 
 
 def _guarded(name: str, run: Callable[[], Any]) -> Any:

@@ -29,3 +29,17 @@ def test_commands_are_shown_without_machine_paths():
     assert "/" not in shown and shown.endswith(
         f"demo --uncertainty {sys.executable.split('/')[-1]}"
     )
+
+
+def test_a_demo_row_carries_the_stages_its_demo_json_holds(tmp_path):
+    """The stage times are read from the demo.json of the command's output folder, and a
+    folder without one gives none."""
+    import json
+
+    from bench_end_to_end import demo_stages
+
+    assert demo_stages(tmp_path) is None
+    stages = {"design": {"wall_s": 1.5, "cpu_s": 1.25}, "report": {"wall_s": 0.5, "cpu_s": 0.25}}
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "demo.json").write_text(json.dumps({"summary": {}, "stages": stages}))
+    assert demo_stages(tmp_path) == stages

@@ -114,3 +114,22 @@ def test_the_written_design_is_the_file_and_its_check_is_load_design(rr_design):
         load_design(bad)
     assert verify_design_file(str(bad), []) == exc.value.message
     bad.unlink()
+
+
+def test_stage_clock_splits_the_run_into_its_laps():
+    """Each lap holds the wall and CPU time since the previous one: a stage that spins the
+    CPU 0.05 s records at least that much of both, and the laps come in their order."""
+    import time
+
+    from rbctrl.cli.demo import StageClock
+
+    clock = StageClock()
+    t = time.process_time()
+    while time.process_time() - t < 0.05:
+        pass
+    clock.lap("busy")
+    clock.lap("idle")
+    assert list(clock.stages) == ["busy", "idle"]
+    busy, idle = clock.stages["busy"], clock.stages["idle"]
+    assert busy["cpu_s"] >= 0.05 and busy["wall_s"] >= busy["cpu_s"] * 0.999
+    assert idle["cpu_s"] < 0.05 and idle["wall_s"] < busy["wall_s"]

@@ -16,6 +16,7 @@ from rbctrl.experiments.campaign import (
     cached_robot,
     run_campaign,
     sample_mass_plants,
+    start_campaign,
     worker_pool,
 )
 from rbctrl.experiments.scenarios import run_monte_carlo
@@ -167,3 +168,37 @@ def test_a_worker_that_cannot_build_its_robot_raises_the_error(tmp_path):
     spec = PlantSpec(urdf=str(tmp_path / "gone.urdf"))
     with pytest.raises(RbctrlError, match="gone.urdf"):
         run_campaign(_joint_count, [spec], max_workers=1, progress=False, robots=(spec,))
+
+
+def _after(job):
+    """Wait (at most 10 s) for the event of the job, then square its number."""
+    event, x = job
+    return x * x if event.wait(10) else None
+
+
+def test_a_started_campaign_leaves_the_caller_free_until_its_result():
+    """start_campaign returns while its jobs still wait for the caller (who sets their event
+    afterwards), and result() then gives run_campaign's results in job order."""
+    import threading
+
+    event = threading.Event()
+    with ThreadPoolExecutor(2) as ex:
+        started = start_campaign(_after, [(event, x) for x in range(6)], executor=ex)
+        event.set()  # had start_campaign waited for its jobs, they would have timed out
+        assert started.result(progress=False) == [x * x for x in range(6)]
+    assert start_campaign(_square, []).result() == []
+
+
+def test_a_started_monte_carlo_equals_the_run(rr):
+    """start_monte_carlo(...).result() is run_monte_carlo's result, array for array."""
+    from rbctrl.experiments.montecarlo import start_monte_carlo
+
+    g = {"hinf": PAPER_K, "pd": pd_gains(2)}
+    kw = dict(n_plants=2, duration=0.05, seed=4)
+    with ThreadPoolExecutor(1) as ex:
+        a = run_monte_carlo(rr, g, executor=ex, **kw)
+        b = start_monte_carlo(rr, g, executor=ex, **kw).result()
+    np.testing.assert_equal(a.to_dict(), b.to_dict())
+    assert a.masses == b.masses
+    for name in a.q:
+        assert np.array_equal(a.q[name], b.q[name])
