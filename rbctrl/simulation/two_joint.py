@@ -17,7 +17,6 @@ with s_i = sign λ_i and the check repeated (:meth:`Plant.stick_check`).
 from __future__ import annotations
 
 import struct
-from array import array
 
 import numpy as np
 import pinocchio as pin
@@ -48,9 +47,11 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     fv0, fv1 = pl.Fv.tolist()
     fc0, fc1 = pl.Fc.tolist()
     stick, peps = pl.stick, pl.v_eps
-    Qdl, Vdl, Adl, TDl = Qd.tolist(), Vd.tolist(), Ad.tolist(), TD.tolist()
+    # one row per tick: θᵈ, θ̇ᵈ, θ̈ᵈ, τ_d (one unpacking instead of four)
+    rows = np.concatenate([Qd, Vd, Ad, TD], axis=1).tolist()
     NXl = None if NX is None else NX.tolist()
-    N = len(Qdl) - 1
+    N = len(rows) - 1
+    subs = range(sub)
     h = dt / sub
     h2, h6 = 0.5 * h, h / 6.0
     # θ, θ̇ and the third argument of a Pinocchio call are views of one buffer, filled by a
@@ -58,21 +59,30 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     buf = bytearray(48)
     X, W, T = (np.frombuffer(buf, dtype=np.float64, count=2, offset=16 * i) for i in range(3))
     put = struct.Struct("6d").pack_into
+    put2 = struct.Struct("2d").pack_into  # the third argument alone (offset 32)
     Z = np.zeros(2)
     q0, q1 = q.tolist()
     v0, v1 = v.tolist()
-    Qa, Va, Ta = array("d", (q0, q1)), array("d", (v0, v1)), array("d")
-    qput, vput, tput = Qa.append, Va.append, Ta.append  # flat rows, read back without a copy
+    start = (q0, q1, v0, v1)
+    out: list = []  # per tick (τ_k, θ_k+1, θ̇_k+1): one append of one tuple
+    put_row = out.append
     for k in range(N + 1):
         if NXl is None:
-            qm0, qm1, vm0, vm1 = q0, q1, v0, v1
+            qm0 = q0
+            qm1 = q1
+            vm0 = v0
+            vm1 = v1
         else:
             n0, n1, n2, n3 = NXl[k]
-            qm0, qm1, vm0, vm1 = q0 + n0, q1 + n1, v0 + n2, v1 + n3
-        qd0, qd1 = Qdl[k]
-        vd0, vd1 = Vdl[k]
-        ad0, ad1 = Adl[k]
-        e0, e1, f0, f1 = qd0 - qm0, qd1 - qm1, vd0 - vm0, vd1 - vm1
+            qm0 = q0 + n0
+            qm1 = q1 + n1
+            vm0 = v0 + n2
+            vm1 = v1 + n3
+        qd0, qd1, vd0, vd1, ad0, ad1, d0, d1 = rows[k]
+        e0 = qd0 - qm0
+        e1 = qd1 - qm1
+        f0 = vd0 - vm0
+        f1 = vd1 - vm1
         c0 = ad0 + ((k00 * e0 + k01 * e1) + (k02 * f0 + k03 * f1))
         c1 = ad1 + ((k10 * e0 + k11 * e1) + (k12 * f0 + k13 * f1))
         put(buf, 0, qm0, qm1, vm0, vm1, c0, c1)
@@ -84,37 +94,34 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
         if sat:
             t0 = min(max(t0, -lim0), lim0)
             t1 = min(max(t1, -lim1), lim1)
-        tput(t0)
-        tput(t1)
         if k == N:
             break
-        d0, d1 = TDl[k]
         n0, n1 = t0 - d0, t1 - d1
-        for _ in range(sub):
+        for _ in subs:
             held = -1  # the joint held during this step: -1 none, 0 or 1, 2 both
-            if stick and (abs(v0) <= peps or abs(v1) <= peps):
+            h0 = abs(v0) <= peps
+            h1 = abs(v1) <= peps
+            if stick and (h0 or h1):
                 # Static-friction check (Plant.stick_check): candidates stopped and held.
-                h0, h1 = abs(v0) <= peps, abs(v1) <= peps
                 if h0:
                     v0, g0 = 0.0, 0.0
                 else:
-                    g0 = _sgn(v0)
+                    g0 = 1.0 if v0 > 0.0 else (-1.0 if v0 < 0.0 else 0.0)
                 if h1:
                     v1, g1 = 0.0, 0.0
                 else:
-                    g1 = _sgn(v1)
-                X[0], X[1] = q0, q1
+                    g1 = 1.0 if v1 > 0.0 else (-1.0 if v1 < 0.0 else 0.0)
+                put(buf, 0, q0, q1, v0, v1, 0.0, 0.0)  # θ̇ with the candidates stopped
                 while True:
                     if h0 and h1:
                         l0, l1 = rnea(m, d, X, Z, Z).tolist()
                     else:
-                        W[0], W[1] = v0, v1
                         M = crba(m, d, X)
                         b0, b1 = rnea(m, d, X, W, Z).tolist()
                         if h0:
-                            T[0], T[1] = 0.0, (((n1 - fv1 * v1) - fc1 * g1) - b1) / M.item(1, 1)
+                            put2(buf, 32, 0.0, (((n1 - fv1 * v1) - fc1 * g1) - b1) / M.item(1, 1))
                         else:
-                            T[0], T[1] = (((n0 - fv0 * v0) - fc0 * g0) - b0) / M.item(0, 0), 0.0
+                            put2(buf, 32, (((n0 - fv0 * v0) - fc0 * g0) - b0) / M.item(0, 0), 0.0)
                         l0, l1 = rnea(m, d, X, W, T).tolist()
                     l0, l1 = n0 - l0, n1 - l1
                     x0 = abs(l0) - fc0 if h0 else -_INF
@@ -169,15 +176,19 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                 continue
             u0, u1 = n0 - fc0 * g0, n1 - fc1 * g1
             put(buf, 0, q0, q1, v0, v1, u0 - fv0 * v0, u1 - fv1 * v1)
+            # the stage's θ goes straight into the buffer; θ̇ is kept for the final sum
             a0, a1 = aba(m, d, X, W, T).tolist()
-            x0, x1, w0, w1 = q0 + h2 * v0, q1 + h2 * v1, v0 + h2 * a0, v1 + h2 * a1
-            put(buf, 0, x0, x1, w0, w1, u0 - fv0 * w0, u1 - fv1 * w1)
+            w0 = v0 + h2 * a0
+            w1 = v1 + h2 * a1
+            put(buf, 0, q0 + h2 * v0, q1 + h2 * v1, w0, w1, u0 - fv0 * w0, u1 - fv1 * w1)
             b0, b1 = aba(m, d, X, W, T).tolist()
-            y0, y1, z0, z1 = q0 + h2 * w0, q1 + h2 * w1, v0 + h2 * b0, v1 + h2 * b1
-            put(buf, 0, y0, y1, z0, z1, u0 - fv0 * z0, u1 - fv1 * z1)
+            z0 = v0 + h2 * b0
+            z1 = v1 + h2 * b1
+            put(buf, 0, q0 + h2 * w0, q1 + h2 * w1, z0, z1, u0 - fv0 * z0, u1 - fv1 * z1)
             c0, c1 = aba(m, d, X, W, T).tolist()
-            x0, x1, r0, r1 = q0 + h * z0, q1 + h * z1, v0 + h * c0, v1 + h * c1
-            put(buf, 0, x0, x1, r0, r1, u0 - fv0 * r0, u1 - fv1 * r1)
+            r0 = v0 + h * c0
+            r1 = v1 + h * c1
+            put(buf, 0, q0 + h * z0, q1 + h * z1, r0, r1, u0 - fv0 * r0, u1 - fv1 * r1)
             p0, p1 = aba(m, d, X, W, T).tolist()
             q0 += h6 * (((v0 + 2.0 * w0) + 2.0 * z0) + r0)
             q1 += h6 * (((v1 + 2.0 * w1) + 2.0 * z1) + r1)
@@ -188,11 +199,12 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                     v0 = 0.0
                 if v1 * g1 < 0.0:
                     v1 = 0.0
-        qput(q0)
-        qput(q1)
-        vput(v0)
-        vput(v1)
+        put_row((t0, t1, q0, q1, v0, v1))
         if k % 64 == 63 and not (abs(v0) <= max_speed and abs(v1) <= max_speed):
             check_divergence(k + 1, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
     check_divergence(N, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
-    return tuple(np.frombuffer(a, dtype=np.float64).reshape(-1, 2) for a in (Qa, Va, Ta))
+    ticks = np.array(out, dtype=np.float64).reshape(-1, 6)
+    Q = np.concatenate([[start[:2]], ticks[:, 2:4]])
+    V = np.concatenate([[start[2:]], ticks[:, 4:6]])
+    TAU = np.concatenate([ticks[:, 0:2], [(t0, t1)]])
+    return Q, V, TAU
