@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -73,15 +74,18 @@ def test_hinf_beats_pd_on_the_step(sim_dir):
 def test_same_seed_same_results(design_path, tmp_path):
     """Two runs with the same seed write identical results.json files; another seed
     changes the circle's (noisy) errors."""
+    from rbctrl.files.design_file import load_design
+
+    design = load_design(design_path)  # read (and verified) once: the runs are the subject
     a, b = tmp_path / "a", tmp_path / "b"
     opts = ExperimentOptions(seed=5, quick=True)
     for out in (a, b):
-        run_simulate(design_path, experiment="circle", options=opts, out=out)
+        run_simulate(design, experiment="circle", options=opts, out=out)
     ra = json.loads((a / "results.json").read_text())
     rb = json.loads((b / "results.json").read_text())
     ra.pop("design"), rb.pop("design")
     assert ra == rb
-    run_simulate(design_path, experiment="circle", options=ExperimentOptions(seed=6, quick=True),
+    run_simulate(design, experiment="circle", options=ExperimentOptions(seed=6, quick=True),
                  out=tmp_path / "c")  # fmt: skip
     rc = json.loads((tmp_path / "c" / "results.json").read_text())
     circle = ("experiments", "circle", "hinf", "rms_error_all_joints_rad")
@@ -117,14 +121,13 @@ def test_animation_from_results(sim_dir):
     assert data["circle/hinf/q"].shape[1] == 2
 
 
-def test_animation_of_a_loaded_design_does_not_read_it_again(design_path, sim_dir, monkeypatch):
+def test_animation_of_a_loaded_design_does_not_read_it_again(sim_dir, monkeypatch):
     """Given the design already loaded, the replay does not load (and re-verify) the design
     file a second time, and writes the same page as the replay that reads it."""
     import rbctrl.pipeline.simulate as simulate_module
-    from rbctrl.files.design_file import load_design
 
-    folder = sim_dir[0]
-    loaded = load_design(design_path)
+    folder, sim = sim_dir
+    loaded = sim.design  # the design run_simulate loaded
     read_again = run_animate(folder, folder / "read.html")
 
     def refuse(*args, **kwargs):
@@ -171,7 +174,10 @@ def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
     bad_k = np.hstack([-kp * np.eye(2), -kd * np.eye(2)])
     bad = dataclasses.replace(loaded, gains={**loaded.gains, "hinf": bad_k})
     out = tmp_path / "sim"
-    sim = run_simulate(bad, options=ExperimentOptions(plants=2, quick=True), out=out)
+    with ThreadPoolExecutor(1) as ex:  # the Monte Carlo's two plants, without a pool
+        sim = run_simulate(
+            bad, options=ExperimentOptions(plants=2, quick=True), out=out, executor=ex
+        )
     res = json.loads((out / "results.json").read_text())
     for name in ("step", "circle", "disturbance", "monte_carlo"):
         entry = res["experiments"][name]["hinf"]
@@ -220,7 +226,7 @@ def dataclasses_replace_results(sim):
     return dataclasses.replace(sim, results={k: v for k, v in sim.results.items() if k != "pickup"})
 
 
-def test_an_experiment_that_cannot_run_is_recorded_and_the_rest_runs(design_path, tmp_path,
+def test_an_experiment_that_cannot_run_is_recorded_and_the_rest_runs(sim_dir, tmp_path,
                                                                      monkeypatch):  # fmt: skip
     """If the circle raises (no circle fits the arm), results.json still holds the step,
     and the circle's entry and the outcome say why it did not run (issue 20)."""
@@ -232,7 +238,8 @@ def test_an_experiment_that_cannot_run_is_recorded_and_the_rest_runs(design_path
 
     monkeypatch.setattr(runner, "run_circle", unreachable)
     options = ExperimentOptions(quick=True, plants=2)
-    sim = run_simulate(design_path, options=options, out=tmp_path / "sim")
+    with ThreadPoolExecutor(1) as ex:  # the design loaded once, the plants without a pool
+        sim = run_simulate(sim_dir[1].design, options=options, out=tmp_path / "sim", executor=ex)
     res = json.loads((tmp_path / "sim" / "results.json").read_text())
     assert res["experiments"]["circle"]["not_run"] == "circle: could not run (no circle fits)"
     assert "circle: could not run (no circle fits)" in res["outcome"]["messages"]
