@@ -157,7 +157,7 @@ def test_claims_and_outcome_are_per_joint(sim_dir):
 
 
 def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
-    design_path, tmp_path, capsys, monkeypatch
+    design_path, sim_dir, tmp_path, capsys, monkeypatch
 ):
     """With a destabilising K in place of rbctrl's, simulate still writes results.json,
     records the divergence per experiment, fails rbctrl's claims, and the CLI exits with 3.
@@ -167,9 +167,8 @@ def test_a_diverging_rbctrl_gain_is_a_result_with_exit_3(
 
     import rbctrl.pipeline.simulate as runner
     from rbctrl.cli.main import main
-    from rbctrl.files.design_file import load_design
 
-    loaded = load_design(design_path)
+    loaded = sim_dir[1].design  # design_path, as run_simulate loaded it
     kp, kd = 900.0, 60.0
     bad_k = np.hstack([-kp * np.eye(2), -kd * np.eye(2)])
     bad = dataclasses.replace(loaded, gains={**loaded.gains, "hinf": bad_k})
