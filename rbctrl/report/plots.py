@@ -41,6 +41,9 @@ __all__ = [
 
 #: PNG resolution [dots per inch].
 DPI = 120
+#: zlib level of the PNG files: 3 writes the five demo figures about 0.1 s faster than
+#: Pillow's default 6, for files about 10 % larger (measured on the RR quick demo).
+PNG_LEVEL = 3
 
 
 def _save(fig: Figure, path) -> Path:
@@ -52,7 +55,7 @@ def _save(fig: Figure, path) -> Path:
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png", dpi=DPI)
+            fig.savefig(fh, format="png", dpi=DPI, pil_kwargs={"compress_level": PNG_LEVEL})
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
