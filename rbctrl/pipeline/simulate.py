@@ -6,7 +6,6 @@ as ratios), ``figures/*.png`` and ``trajectories.npz`` (the motion the animation
 
 from __future__ import annotations
 
-import io
 import os
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -21,7 +20,7 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.control.named import Controller
 from rbctrl.core.checks import MAX_PLANTS, check_count
-from rbctrl.core.io import read_json, write_atomic, write_json
+from rbctrl.core.io import read_json
 from rbctrl.core.readers import read_npz
 from rbctrl.errors import DesignFileError, RbctrlError
 from rbctrl.experiments.claims import claims
@@ -32,6 +31,7 @@ from rbctrl.experiments.scaling import start_pose
 from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
 from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
+from rbctrl.pipeline.results_files import write_figures, write_results
 
 if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are written
     from rbctrl.experiments.montecarlo import MonteCarloResult
@@ -124,7 +124,7 @@ def run_simulate(
             bar(len(todo), len(todo))
         lap("experiments")
         if out is not None:
-            _figures(Path(out), robot, exps)
+            write_figures(Path(out), robot, exps)
         lap("figures")
         pickup, pickup_error = None, None
         payload = (loaded.data.get("uncertainty") or {}).get("payload")
@@ -151,13 +151,13 @@ def run_simulate(
     if out is not None:
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
         if "monte_carlo" in exps:
-            _figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
+            write_figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
         if pickup is not None:
             from rbctrl.experiments.pickup import plot_pickup
 
             plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
         lap("figures")
-        _write(Path(out), exps, {**results, "design": design_file})
+        write_results(Path(out), exps, {**results, "design": design_file})
         lap("files")
     return SimulationRun(loaded, exps, results, clock)
 
@@ -255,53 +255,6 @@ def _results(loaded: LoadedDesign, exps: dict, options: ExperimentOptions) -> di
             divergences, verdicts, [e.not_run for e in exps.values() if getattr(e, "not_run", None)]
         ),
     }
-
-
-def _figures(out: Path, robot: Robot, exps: dict) -> None:
-    """``out/figures/*.png`` of the experiments ``exps`` (name → result) that drew something."""
-    from rbctrl.report.plots import (
-        plot_circle,
-        plot_disturbance_error,
-        plot_disturbance_torque,
-        plot_monte_carlo,
-        plot_step,
-    )
-
-    figs = out / "figures"
-    plotters: dict[str, list[tuple[str, Callable[..., object]]]] = {
-        "step": [("step.png", plot_step)],
-        "disturbance": [
-            ("disturbance_error.png", plot_disturbance_error),
-            ("disturbance_torque.png", plot_disturbance_torque),
-        ],
-        "monte_carlo": [("monte_carlo.png", plot_monte_carlo)],
-    }
-    for name, exp in exps.items():
-        if not (getattr(exp, "q", None) if name == "monte_carlo" else exp.runs):
-            continue  # every controller diverged: nothing to draw
-        if name == "circle":
-            plot_circle(exp, robot, figs / "circle.png")
-        for fname, fn in plotters.get(name, []):
-            fn(exp, figs / fname)
-
-
-def _write(out: Path, exps: dict, results: dict) -> None:
-    """``trajectories.npz`` (the motion the animation replays) and ``results.json``."""
-    arrays = {}
-    for name, exp in exps.items():
-        if name == "monte_carlo" and hasattr(exp, "q"):
-            arrays["monte_carlo/t"] = exp.t
-            for ctrl, q in exp.q.items():
-                arrays[f"monte_carlo/{ctrl}/q"] = q
-            continue
-        for ctrl, run in exp.runs.items():
-            arrays[f"{name}/{ctrl}/t"] = run.t
-            arrays[f"{name}/{ctrl}/q"] = run.q
-            arrays[f"{name}/{ctrl}/q_ref"] = run.q_ref
-    buf = io.BytesIO()
-    np.savez_compressed(buf, **arrays)
-    write_atomic(out / "trajectories.npz", buf.getvalue())
-    write_json(out / "results.json", results)
 
 
 def run_animate(
