@@ -185,17 +185,23 @@ class Metrics:
 def workspace_error(
     robot: Robot, q: ArrayLike, q_ref: ArrayLike, frame: str | None = None
 ) -> np.ndarray:
-    """‖p(q_k) − p(q_ref,k)‖ of a frame (default tip) for each sample, shape (N,) [m]."""
+    """‖p(q_k) − p(q_ref,k)‖ of a frame (default tip) for each sample, shape (N,) [m].
+
+    The positions are gathered first, then the norms taken over all samples at once as
+    √((Δx² + Δy²) + Δz²).
+    """
     m, d = robot.model, robot.model.createData()
     fid = robot.tip_id if frame is None else robot._frame_id(frame)
     qs, refs = np.asarray(q, float), np.asarray(q_ref, float)
-    out = np.empty(len(qs))
+    pa, pb = np.empty((len(qs), 3)), np.empty((len(qs), 3))
+    fk, placements = pin.framesForwardKinematics, d.oMf
     for k, (a, b) in enumerate(zip(qs, refs)):
-        pin.framesForwardKinematics(m, d, a)
-        pa = d.oMf[fid].translation.copy()
-        pin.framesForwardKinematics(m, d, b)
-        out[k] = np.linalg.norm(pa - d.oMf[fid].translation)
-    return out
+        fk(m, d, a)
+        pa[k] = placements[fid].translation
+        fk(m, d, b)
+        pb[k] = placements[fid].translation
+    diff = pa - pb
+    return np.sqrt((diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]) + diff[:, 2] * diff[:, 2])
 
 
 def settling_time(
