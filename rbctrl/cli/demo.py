@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rbctrl.control.baselines import is_paper_arm
+from rbctrl.control.baselines import baseline_ks, is_paper_arm
 from rbctrl.control.paper import TABLE2, TABLE3
 from rbctrl.core.io import read_json, write_json
 from rbctrl.errors import DesignFileError, RbctrlError
@@ -26,6 +26,7 @@ from rbctrl.files.design_file import LoadedDesign, load_design, read_design_json
 from rbctrl.files.schema import check_schema
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline.design import DesignRun, run_design
+from rbctrl.pipeline.early_runs import start_early
 from rbctrl.pipeline.simulate import SimulationRun, run_animate, run_simulate
 from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
 from rbctrl.report.experiments import claims_section, experiments_section, pickup_section
@@ -113,27 +114,32 @@ def run_demo(
     unc = run_uncertainty(robot, uncertainty=uncertainty, sampling=sampling, verbose=True)
     clock.lap("uncertainty")
     is_rr = is_paper_arm(unc.robot)
-    _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
-    design = run_design(
-        unc.robot, unc=unc, synthesis=SynthesisOptions(quick=quick), out=out / "design.json"
-    )
-    clock.lap("design")
-    _say(design.summary())
-    _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
+    options = ExperimentOptions(plants=6 if quick else 20, seed=seed, quick=quick)
     # the package folders this run was given (on the command line) may be read back
     dirs = [str(d) for d in unc.robot.package_dirs]
     with ExitStack() as stack:
-        if executor is None:  # one pool for the Monte Carlo plants and the file's check
+        if executor is None:  # one pool: baselines, Monte Carlo plants, the file's check
             executor = stack.enter_context(worker_pool(robots=(PlantSpec.of(unc.robot),)))
+        # the baselines do not depend on the design: their experiments run in the workers
+        # while the design runs here (run_simulate merges them with rbctrl's K)
+        early = start_early(unc.robot, baseline_ks(unc.robot), options, executor)
+        _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
+        design = run_design(
+            unc.robot, unc=unc, synthesis=SynthesisOptions(quick=quick), out=out / "design.json"
+        )
+        clock.lap("design")
+        _say(design.summary())
+        _say("[3/5] experiments: step, circle, disturbance, Monte Carlo")
         # design.json is read back and re-verified (load_design) in a worker while the
         # experiments run here on the gains it holds; a file it refuses stops the demo below
         verdict = executor.submit(verify_design_file, str(out / "design.json"), dirs)
         sim = run_simulate(
             _written_design(out / "design.json", unc.robot),
-            options=ExperimentOptions(plants=6 if quick else 20, seed=seed, quick=quick),
+            options=options,
             out=out,
             verbose=True,
             executor=executor,
+            early=early,
         )
         if unc.spec.payload is not None:  # γ against the payload mass, rbctrl's K and PD
             from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep

@@ -19,7 +19,14 @@ from rbctrl.polytope.build import Vertex
 from rbctrl.synthesis.norms import closed_loop, hinf_norm
 from rbctrl.synthesis.weights import Weights
 
-__all__ = ["PAPER_K", "baseline_gains", "closed_loop_gamma", "is_paper_arm", "pd_gain"]
+__all__ = [
+    "PAPER_K",
+    "baseline_gains",
+    "baseline_ks",
+    "closed_loop_gamma",
+    "is_paper_arm",
+    "pd_gain",
+]
 
 
 def pd_gain(n: int, omega_n: float = 1.8, zeta: float = 1.0) -> np.ndarray:
@@ -84,10 +91,16 @@ def baseline_gains(
     (:data:`~rbctrl.control.paper.PAPER_K`). Each entry is ``{"K": (n, 2n) array, "gamma":
     closed_loop_gamma(K, vertices, weights)}``.
     """
+    return {
+        name: {"K": K, "gamma": closed_loop_gamma(K, vertices, weights)}
+        for name, K in baseline_ks(robot).items()
+    }
+
+
+def baseline_ks(robot: Robot) -> dict[str, np.ndarray]:
+    """The gains of :func:`baseline_gains` alone (they do not depend on the design):
+    ``"pd"``, :func:`pd_gain` of the arm's joints, and on the paper's arm ``"paper"``."""
     gains = {"pd": pd_gain(robot.nv)}
     if is_paper_arm(robot):
         gains["paper"] = np.array(PAPER_K)
-    return {
-        name: {"K": K, "gamma": closed_loop_gamma(K, vertices, weights)}
-        for name, K in gains.items()
-    }
+    return gains

@@ -30,6 +30,7 @@ from rbctrl.experiments.options import DEFAULT_EXPERIMENT, ExperimentOptions
 from rbctrl.experiments.scaling import start_pose
 from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
+from rbctrl.pipeline.early_runs import merge
 from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
 from rbctrl.pipeline.results_files import write_figures, write_results
 
@@ -38,6 +39,7 @@ if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are 
     from rbctrl.experiments.pickup import PickupResult
     from rbctrl.experiments.scenarios import ExperimentResult
     from rbctrl.model.robot import Robot
+    from rbctrl.pipeline.early_runs import EarlyRuns
     from rbctrl.viz.animation import ExportInfo, Track
 
 __all__ = [
@@ -79,6 +81,7 @@ def run_simulate(
     out: str | os.PathLike[str] | None = None,
     verbose: bool = False,
     executor: Executor | None = None,
+    early: EarlyRuns | None = None,
 ) -> SimulationRun:
     """Run the requested experiments (Figs. 3–7) for every gain of a design.
 
@@ -90,12 +93,21 @@ def run_simulate(
         out: Folder for results.json, figures/ and trajectories.npz.
         verbose: Progress bars on stderr.
         executor: ``concurrent.futures.Executor`` for the Monte Carlo campaign.
+        early: The runs of some gains started before (:func:`rbctrl.pipeline.early_runs.
+            start_early`, the baselines while the design ran): used when they are the
+            design's gains under these options (else cancelled and run here), merged with
+            the runs of the other gains.
     """
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = check_experiment(experiment, allow_all=True)
     check_count(options.plants, "--plants", MAX_PLANTS, low=2)
     robot = loaded.robot
     controllers = [Controller(name, K) for name, K in loaded.gains.items()]
+    if early is not None and not (early.covers(loaded.gains, options) and early.wanted == wanted):
+        early.cancel()
+        early = None
+    if early is not None:  # only the gains not run early are run here
+        controllers = [c for c in controllers if c.name not in early.gains]
     exps: dict = {}
     from rbctrl.core.progress import Progress
 
@@ -109,7 +121,7 @@ def run_simulate(
         t = now
 
     pending = None
-    if "montecarlo" in wanted:  # submitted first: its plants run while the rest runs here
+    if "montecarlo" in wanted and controllers:  # first: its plants run while the rest runs
         pending = _guarded(
             "monte_carlo",
             partial(start_montecarlo, robot, controllers, options, executor=executor),
@@ -119,7 +131,13 @@ def run_simulate(
         todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
         for i, name in enumerate(todo):
             bar(i, len(todo), running=name)
-            exps[name] = _guarded(name, partial(run_one, robot, name, controllers, options))
+            mine = None
+            if controllers:
+                mine = _guarded(name, partial(run_one, robot, name, controllers, options))
+            if early is not None:
+                theirs = _guarded(name, early.futures[name].result)
+                mine = theirs if mine is None else merge(mine, theirs)
+            exps[name] = mine
         if todo:
             bar(len(todo), len(todo))
         lap("experiments")
@@ -137,11 +155,19 @@ def run_simulate(
     except BaseException:
         if isinstance(pending, PendingMonteCarlo):
             pending.campaign.cancel()
+        if early is not None:
+            early.cancel()
         raise
     if isinstance(pending, PendingMonteCarlo):
         exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
     elif pending is not None:
         exps["monte_carlo"] = pending  # it could not start: the reason
+    if early is not None and "montecarlo" in wanted:
+        theirs = early.monte_carlo
+        if isinstance(theirs, PendingMonteCarlo):
+            theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
+        mine = exps.get("monte_carlo")
+        exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
     lap("monte_carlo_wait")
     results = _results(loaded, exps, options)
     if pickup is not None:

@@ -67,6 +67,21 @@ def test_baseline_gains_match_their_parts():
         assert entry["gamma"] == closed_loop_gamma(entry["K"], vs, DEFAULT_WEIGHTS)
 
 
+def test_baseline_ks_are_the_gains_of_baseline_gains():
+    """baseline_ks gives, before any design, exactly the gains baseline_gains scores."""
+    from bench_lmi import rr_box_vertices
+
+    from rbctrl.control.baselines import baseline_gains, baseline_ks
+    from rbctrl.model.robot import Robot
+    from rbctrl.synthesis.weights import DEFAULT_WEIGHTS
+
+    robot = Robot.from_name("rr_planar")
+    ks, scored = baseline_ks(robot), baseline_gains(robot, rr_box_vertices(), DEFAULT_WEIGHTS)
+    assert list(ks) == list(scored)
+    for name, K in ks.items():
+        assert np.array_equal(K, scored[name]["K"])
+
+
 def test_the_papers_k_only_for_the_papers_arm(tmp_path):
     """Another two-joint arm — here a copy of the bundled URDF in another folder — gets PD
     only: the paper's arm is the bundled rr_planar model, not any arm with nv = 2."""
