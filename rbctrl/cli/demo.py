@@ -3,6 +3,13 @@
 Table 1 → Monte Carlo → Tables 2–4 → polytope and coverage → K and γ with the
 certificate → PD and the paper's K → the four experiments → figures → ``report.html``,
 ``animation.html``, ``results.json``, ``design.json``, ``figures/*.png``.
+
+One pool of worker processes serves the run: while the design runs here, the workers run
+the baselines' experiments (their gains do not depend on the design,
+:mod:`rbctrl.pipeline.early_runs`); then they run rbctrl's Monte Carlo plants and read the
+written design.json back with every claim re-verified (:func:`verify_design_file`) while
+this process runs rbctrl's step, circle and disturbance and draws the figures.
+``demo.json`` records the wall and CPU time of each stage (:class:`StageClock`).
 """
 
 from __future__ import annotations
@@ -123,6 +130,7 @@ def run_demo(
         # the baselines do not depend on the design: their experiments run in the workers
         # while the design runs here (run_simulate merges them with rbctrl's K)
         early = start_early(unc.robot, baseline_ks(unc.robot), options, executor)
+        stack.callback(early.cancel)  # a failing run does not wait for them (no-op when done)
         _say("[2/5] polytope and robust H-infinity synthesis (LMI)")
         design = run_design(
             unc.robot, unc=unc, synthesis=SynthesisOptions(quick=quick), out=out / "design.json"
