@@ -11,6 +11,7 @@ from rbctrl.core.lazy import lazy_exports
 if TYPE_CHECKING:
     from rbctrl.control.baselines import PAPER_K as PAPER_K
     from rbctrl.control.baselines import baseline_gains as baseline_gains
+    from rbctrl.control.baselines import baseline_ks as baseline_ks
     from rbctrl.control.baselines import closed_loop_gamma as closed_loop_gamma
     from rbctrl.control.baselines import is_paper_arm as is_paper_arm
     from rbctrl.control.baselines import pd_gain as pd_gain
@@ -35,6 +36,7 @@ __all__ = [
     "TABLE3",
     "TABLE4",
     "baseline_gains",
+    "baseline_ks",
     "check_gains",
     "closed_loop_gamma",
     "closed_loop_matrix",
@@ -56,6 +58,7 @@ __getattr__, __dir__ = lazy_exports(
         "TABLE3": "paper",
         "TABLE4": "paper",
         "baseline_gains": "baselines",
+        "baseline_ks": "baselines",
         "check_gains": "controller",
         "closed_loop_gamma": "baselines",
         "closed_loop_matrix": "controller",

@@ -10,10 +10,12 @@ from typing import TYPE_CHECKING
 from rbctrl.core.lazy import lazy_exports
 
 if TYPE_CHECKING:
+    from rbctrl.experiments.campaign import Campaign as Campaign
     from rbctrl.experiments.campaign import PlantSpec as PlantSpec
     from rbctrl.experiments.campaign import cached_robot as cached_robot
     from rbctrl.experiments.campaign import run_campaign as run_campaign
     from rbctrl.experiments.campaign import sample_mass_plants as sample_mass_plants
+    from rbctrl.experiments.campaign import start_campaign as start_campaign
     from rbctrl.experiments.campaign import worker_pool as worker_pool
     from rbctrl.experiments.claims import CLAIMS as CLAIMS
     from rbctrl.experiments.claims import MAX_ERROR as MAX_ERROR
@@ -33,7 +35,9 @@ if TYPE_CHECKING:
     from rbctrl.experiments.metrics import settling_time as settling_time
     from rbctrl.experiments.metrics import workspace_error as workspace_error
     from rbctrl.experiments.montecarlo import MonteCarloResult as MonteCarloResult
+    from rbctrl.experiments.montecarlo import PendingMonteCarlo as PendingMonteCarlo
     from rbctrl.experiments.montecarlo import run_monte_carlo as run_monte_carlo
+    from rbctrl.experiments.montecarlo import start_monte_carlo as start_monte_carlo
     from rbctrl.experiments.options import DEFAULT_EXPERIMENT as DEFAULT_EXPERIMENT
     from rbctrl.experiments.options import ExperimentOptions as ExperimentOptions
     from rbctrl.experiments.payload_sweep import PayloadSweep as PayloadSweep
@@ -73,6 +77,7 @@ __all__ = [
     "CIRCLE_CANDIDATES",
     "CIRCLE_NOISE",
     "CLAIMS",
+    "Campaign",
     "DEFAULT_EXPERIMENT",
     "DISTURBANCE_FRACTION",
     "Dispersion",
@@ -88,6 +93,7 @@ __all__ = [
     "Metrics",
     "MonteCarloResult",
     "PayloadSweep",
+    "PendingMonteCarlo",
     "PickupResult",
     "PlantSpec",
     "RANGE_TOLERANCE",
@@ -118,7 +124,9 @@ __all__ = [
     "run_step",
     "sample_mass_plants",
     "settling_time",
+    "start_campaign",
     "start_configuration",
+    "start_monte_carlo",
     "start_or",
     "start_pose",
     "step_goal",
@@ -135,6 +143,7 @@ __getattr__, __dir__ = lazy_exports(
         "CIRCLE_CANDIDATES": "scaling",
         "CIRCLE_NOISE": "scenarios",
         "CLAIMS": "claims",
+        "Campaign": "campaign",
         "DEFAULT_EXPERIMENT": "options",
         "DISTURBANCE_FRACTION": "scaling",
         "Dispersion": "metrics",
@@ -150,6 +159,7 @@ __getattr__, __dir__ = lazy_exports(
         "Metrics": "metrics",
         "MonteCarloResult": "montecarlo",
         "PayloadSweep": "payload_sweep",
+        "PendingMonteCarlo": "montecarlo",
         "PickupResult": "pickup",
         "PlantSpec": "campaign",
         "RANGE_TOLERANCE": "claims",
@@ -180,7 +190,9 @@ __getattr__, __dir__ = lazy_exports(
         "run_step": "scenarios",
         "sample_mass_plants": "campaign",
         "settling_time": "metrics",
+        "start_campaign": "campaign",
         "start_configuration": "scenarios",
+        "start_monte_carlo": "montecarlo",
         "start_or": "setup",
         "start_pose": "scaling",
         "step_goal": "scenarios",

@@ -17,9 +17,15 @@ if TYPE_CHECKING:
     from rbctrl.pipeline.design import DesignRun as DesignRun
     from rbctrl.pipeline.design import calibration_points as calibration_points
     from rbctrl.pipeline.design import run_design as run_design
+    from rbctrl.pipeline.early_runs import EarlyRuns as EarlyRuns
+    from rbctrl.pipeline.early_runs import merge as merge
+    from rbctrl.pipeline.early_runs import start_early as start_early
     from rbctrl.pipeline.experiments import EXPERIMENTS as EXPERIMENTS
     from rbctrl.pipeline.experiments import check_experiment as check_experiment
     from rbctrl.pipeline.experiments import run_one as run_one
+    from rbctrl.pipeline.experiments import start_montecarlo as start_montecarlo
+    from rbctrl.pipeline.results_files import write_figures as write_figures
+    from rbctrl.pipeline.results_files import write_results as write_results
     from rbctrl.pipeline.simulate import ENTRY_KEYS as ENTRY_KEYS
     from rbctrl.pipeline.simulate import EXIT_CLAIM_FAILED as EXIT_CLAIM_FAILED
     from rbctrl.pipeline.simulate import SimulationRun as SimulationRun
@@ -37,6 +43,7 @@ __all__ = [
     "ENTRY_KEYS",
     "EXIT_CLAIM_FAILED",
     "EXPERIMENTS",
+    "EarlyRuns",
     "HYBRID_TIME_LIMIT",
     "N_CERTIFY",
     "QUICK_CUTS",
@@ -46,11 +53,16 @@ __all__ = [
     "check_experiment",
     "fresh_seed",
     "load_robot_and_spec",
+    "merge",
     "run_animate",
     "run_design",
     "run_one",
     "run_simulate",
     "run_uncertainty",
+    "start_early",
+    "start_montecarlo",
+    "write_figures",
+    "write_results",
 ]
 
 __getattr__, __dir__ = lazy_exports(
@@ -62,6 +74,7 @@ __getattr__, __dir__ = lazy_exports(
         "ENTRY_KEYS": "simulate",
         "EXIT_CLAIM_FAILED": "simulate",
         "EXPERIMENTS": "experiments",
+        "EarlyRuns": "early_runs",
         "HYBRID_TIME_LIMIT": "design",
         "N_CERTIFY": "design",
         "QUICK_CUTS": "design",
@@ -71,15 +84,22 @@ __getattr__, __dir__ = lazy_exports(
         "check_experiment": "experiments",
         "fresh_seed": "uncertainty",
         "load_robot_and_spec": "uncertainty",
+        "merge": "early_runs",
         "run_animate": "simulate",
         "run_design": "design",
         "run_one": "experiments",
         "run_simulate": "simulate",
         "run_uncertainty": "uncertainty",
+        "start_early": "early_runs",
+        "start_montecarlo": "experiments",
+        "write_figures": "results_files",
+        "write_results": "results_files",
     },
     (
         "design",
+        "early_runs",
         "experiments",
+        "results_files",
         "simulate",
         "uncertainty",
     ),

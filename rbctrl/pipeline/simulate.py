@@ -6,11 +6,11 @@ as ratios), ``figures/*.png`` and ``trajectories.npz`` (the motion the animation
 
 from __future__ import annotations
 
-import io
 import os
+import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -20,22 +20,26 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.control.named import Controller
 from rbctrl.core.checks import MAX_PLANTS, check_count
-from rbctrl.core.io import read_json, write_atomic, write_json
+from rbctrl.core.io import read_json
 from rbctrl.core.readers import read_npz
 from rbctrl.errors import DesignFileError, RbctrlError
 from rbctrl.experiments.claims import claims
 from rbctrl.experiments.metrics import Metrics
+from rbctrl.experiments.montecarlo import PendingMonteCarlo
 from rbctrl.experiments.options import DEFAULT_EXPERIMENT, ExperimentOptions
 from rbctrl.experiments.scaling import start_pose
 from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
-from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one
+from rbctrl.pipeline.early_runs import merge
+from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
+from rbctrl.pipeline.results_files import write_figures, write_results
 
 if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are written
     from rbctrl.experiments.montecarlo import MonteCarloResult
     from rbctrl.experiments.pickup import PickupResult
     from rbctrl.experiments.scenarios import ExperimentResult
     from rbctrl.model.robot import Robot
+    from rbctrl.pipeline.early_runs import EarlyRuns
     from rbctrl.viz.animation import ExportInfo, Track
 
 __all__ = [
@@ -56,11 +60,17 @@ COLORS = {"hinf": (0.15, 0.35, 0.8), "pd": (0.85, 0.3, 0.1), "paper": (0.2, 0.6,
 
 @dataclass(frozen=True)
 class SimulationRun:
-    """Experiments of one design: their results and the JSON written for them."""
+    """Experiments of one design: their results and the JSON written for them.
+
+    ``seconds``: wall time [s] of this process in the experiments (``"experiments"``: step,
+    circle, disturbance and the pick-up), waiting for the Monte Carlo plants
+    (``"monte_carlo_wait"``) and writing figures (``"figures"``) and files (``"files"``).
+    """
 
     design: LoadedDesign
     experiments: dict
     results: dict
+    seconds: dict = field(default_factory=dict)
 
 
 def run_simulate(
@@ -71,6 +81,7 @@ def run_simulate(
     out: str | os.PathLike[str] | None = None,
     verbose: bool = False,
     executor: Executor | None = None,
+    early: EarlyRuns | None = None,
 ) -> SimulationRun:
     """Run the requested experiments (Figs. 3–7) for every gain of a design.
 
@@ -82,53 +93,100 @@ def run_simulate(
         out: Folder for results.json, figures/ and trajectories.npz.
         verbose: Progress bars on stderr.
         executor: ``concurrent.futures.Executor`` for the Monte Carlo campaign.
+        early: The runs of some gains started before (:func:`rbctrl.pipeline.early_runs.
+            start_early`, the baselines while the design ran): used when they are the
+            design's gains under these options (else cancelled and run here), merged with
+            the runs of the other gains.
     """
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = check_experiment(experiment, allow_all=True)
     check_count(options.plants, "--plants", MAX_PLANTS, low=2)
     robot = loaded.robot
     controllers = [Controller(name, K) for name, K in loaded.gains.items()]
+    if early is not None and not (early.covers(loaded.gains, options) and early.wanted == wanted):
+        early.cancel()
+        early = None
+    if early is not None:  # only the gains not run early are run here
+        controllers = [c for c in controllers if c.name not in early.gains]
     exps: dict = {}
     from rbctrl.core.progress import Progress
 
-    bar = Progress("experiments", enabled=None if verbose else False, unit="exp")
-    todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
-    for i, name in enumerate(todo):
-        bar(i, len(todo), running=name)
-        exps[name] = _guarded(name, partial(run_one, robot, name, controllers, options))
-    if todo:
-        bar(len(todo), len(todo))
-    if "montecarlo" in wanted:
-        exps["monte_carlo"] = _guarded(
+    clock = {"experiments": 0.0, "monte_carlo_wait": 0.0, "figures": 0.0, "files": 0.0}
+    t = time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal t
+        now = time.perf_counter()
+        clock[name] += now - t
+        t = now
+
+    pending = None
+    if "montecarlo" in wanted and controllers:  # first: its plants run while the rest runs
+        pending = _guarded(
             "monte_carlo",
-            partial(
-                run_one,
-                robot,
-                "montecarlo",
-                controllers,
-                options,
-                executor=executor,
-                progress=verbose,
-            ),
+            partial(start_montecarlo, robot, controllers, options, executor=executor),
         )
+    try:
+        bar = Progress("experiments", enabled=None if verbose else False, unit="exp")
+        todo = [w for w in ("step", "circle", "disturbance") if w in wanted]
+        for i, name in enumerate(todo):
+            bar(i, len(todo), running=name)
+            mine = None
+            if controllers:
+                mine = _guarded(name, partial(run_one, robot, name, controllers, options))
+            if early is not None:
+                theirs = _guarded(name, early.futures[name].result)
+                mine = theirs if mine is None else merge(mine, theirs)
+            exps[name] = mine
+        if todo:
+            bar(len(todo), len(todo))
+        lap("experiments")
+        if out is not None:
+            write_figures(Path(out), robot, exps)
+        lap("figures")
+        pickup, pickup_error = None, None
+        payload = (loaded.data.get("uncertainty") or {}).get("payload")
+        if payload and experiment == "all":
+            try:
+                bound = loaded.data.get("lambda_bound")
+                pickup = _run_pickup(robot, loaded.gains, payload, options, bound)
+            except RbctrlError as exc:  # no experiment's failure stops the report
+                pickup_error = f"pickup: could not run ({exc.message})"
+        lap("experiments")
+    except BaseException:
+        if isinstance(pending, PendingMonteCarlo):
+            pending.campaign.cancel()
+        if early is not None:
+            early.cancel()
+        raise
+    if isinstance(pending, PendingMonteCarlo):
+        exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
+    elif pending is not None:
+        exps["monte_carlo"] = pending  # it could not start: the reason
+    if early is not None and "montecarlo" in wanted:
+        theirs = early.monte_carlo
+        if isinstance(theirs, PendingMonteCarlo):
+            theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
+        mine = exps.get("monte_carlo")
+        exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
+    lap("monte_carlo_wait")
     results = _results(loaded, exps, options)
-    pickup = None
-    payload = (loaded.data.get("uncertainty") or {}).get("payload")
-    if payload and experiment == "all":
-        try:
-            bound = loaded.data.get("lambda_bound")
-            pickup = _run_pickup(robot, loaded.gains, payload, options, bound)
-            results["pickup"] = pickup.to_dict()
-        except RbctrlError as exc:  # no experiment's failure stops the report
-            results["outcome"]["messages"].append(f"pickup: could not run ({exc.message})")
+    if pickup is not None:
+        results["pickup"] = pickup.to_dict()
+    if pickup_error is not None:
+        results["outcome"]["messages"].append(pickup_error)
     if out is not None:
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
-        _write(Path(out), robot, exps, {**results, "design": design_file})
+        if "monte_carlo" in exps:
+            write_figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
         if pickup is not None:
             from rbctrl.experiments.pickup import plot_pickup
 
             plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
-    return SimulationRun(loaded, exps, results)
+        lap("figures")
+        write_results(Path(out), exps, {**results, "design": design_file})
+        lap("files")
+    return SimulationRun(loaded, exps, results, clock)
 
 
 def _guarded(name: str, run: Callable[[], Any]) -> Any:
@@ -237,53 +295,11 @@ def _results(loaded: LoadedDesign, exps: dict, options: ExperimentOptions) -> di
     }
 
 
-def _write(out: Path, robot: Robot, exps: dict, results: dict) -> None:
-    from rbctrl.report.plots import (
-        plot_circle,
-        plot_disturbance_error,
-        plot_disturbance_torque,
-        plot_monte_carlo,
-        plot_step,
-    )
-
-    figs = out / "figures"
-    plotters: dict[str, list[tuple[str, Callable[..., object]]]] = {
-        "step": [("step.png", plot_step)],
-        "disturbance": [
-            ("disturbance_error.png", plot_disturbance_error),
-            ("disturbance_torque.png", plot_disturbance_torque),
-        ],
-        "monte_carlo": [("monte_carlo.png", plot_monte_carlo)],
-    }
-    for name, exp in exps.items():
-        if not (getattr(exp, "q", None) if name == "monte_carlo" else exp.runs):
-            continue  # every controller diverged: nothing to draw
-        if name == "circle":
-            plot_circle(exp, robot, figs / "circle.png")
-        for fname, fn in plotters.get(name, []):
-            fn(exp, figs / fname)
-    arrays = {}
-    for name, exp in exps.items():
-        if name == "monte_carlo" and hasattr(exp, "q"):
-            arrays["monte_carlo/t"] = exp.t
-            for ctrl, q in exp.q.items():
-                arrays[f"monte_carlo/{ctrl}/q"] = q
-            continue
-        for ctrl, run in exp.runs.items():
-            arrays[f"{name}/{ctrl}/t"] = run.t
-            arrays[f"{name}/{ctrl}/q"] = run.q
-            arrays[f"{name}/{ctrl}/q_ref"] = run.q_ref
-    buf = io.BytesIO()
-    np.savez_compressed(buf, **arrays)
-    write_atomic(out / "trajectories.npz", buf.getvalue())
-    write_json(out / "results.json", results)
-
-
 def run_animate(
     results_dir: str | os.PathLike[str],
     out: str | os.PathLike[str],
     *,
-    design: str | os.PathLike[str] | None = None,
+    design: str | os.PathLike[str] | LoadedDesign | None = None,
     experiment: str | None = None,
     fps: float = 30.0,
     package_dirs: Sequence[str | os.PathLike[str]] | None = None,
@@ -293,7 +309,9 @@ def run_animate(
     The circle is shown with its reference path when it was simulated, else the first
     experiment found; Monte Carlo plants become translucent ghosts of the step.
     ``package_dirs`` allows package folders given explicitly (as ``--package-dir``) when
-    the design records them (:func:`rbctrl.files.design_file.load_design`).
+    the design records them (:func:`rbctrl.files.design_file.load_design`). ``design`` may
+    be the design already loaded (as :func:`run_simulate` returns it): it is not read and
+    re-verified a second time.
     """
     from rbctrl.viz.animation import Track, export_animation
 
@@ -302,12 +320,15 @@ def run_animate(
     name = results.get("design", "design.json")
     if not isinstance(name, str) or not 0 < len(name) <= 4096 or not name.isprintable():
         raise DesignFileError(f"{folder / 'results.json'}: 'design' must name the design file")
-    design_path = Path(design) if design else folder / name
-    if not design_path.is_file():
-        raise DesignFileError(
-            f"no design.json beside {folder} (pass design=...)", value=str(design_path)
-        )
-    loaded = load_design(design_path, package_dirs=package_dirs)
+    if isinstance(design, LoadedDesign):
+        loaded = design
+    else:
+        design_path = Path(design) if design else folder / name
+        if not design_path.is_file():
+            raise DesignFileError(
+                f"no design.json beside {folder} (pass design=...)", value=str(design_path)
+            )
+        loaded = load_design(design_path, package_dirs=package_dirs)
     data = read_npz(folder / "trajectories.npz", what="trajectories")  # sizes capped first
     keys = set(data)
     robot = loaded.robot

@@ -26,6 +26,11 @@ if TYPE_CHECKING:
     from rbctrl.report.experiments import claims_section as claims_section
     from rbctrl.report.experiments import experiments_section as experiments_section
     from rbctrl.report.experiments import pickup_section as pickup_section
+    from rbctrl.report.figure_layout import Margins as Margins
+    from rbctrl.report.figure_layout import fixed_margins as fixed_margins
+    from rbctrl.report.figure_layout import log_decades as log_decades
+    from rbctrl.report.figure_layout import pow10_label as pow10_label
+    from rbctrl.report.figure_layout import thin as thin
     from rbctrl.report.guarantee import SET_COVERAGE as SET_COVERAGE
     from rbctrl.report.guarantee import certificate_lines as certificate_lines
     from rbctrl.report.guarantee import named_certificates as named_certificates
@@ -78,6 +83,7 @@ __all__ = [
     "CLAIM_NAMES",
     "COLORS",
     "MATRIX_COLUMNS",
+    "Margins",
     "NAMES",
     "Pct",
     "Raw",
@@ -101,6 +107,7 @@ __all__ = [
     "disturbance_error_figure",
     "disturbance_torque_figure",
     "experiments_section",
+    "fixed_margins",
     "fmt_num",
     "fmt_pct",
     "heatmap_html",
@@ -109,6 +116,7 @@ __all__ = [
     "human_name",
     "inline_html",
     "joints_text",
+    "log_decades",
     "machine_text",
     "matrix_html",
     "metric",
@@ -122,6 +130,7 @@ __all__ = [
     "plot_disturbance_torque",
     "plot_monte_carlo",
     "plot_step",
+    "pow10_label",
     "quick_mode",
     "region_text",
     "render_report",
@@ -130,6 +139,7 @@ __all__ = [
     "summary_card",
     "summary_items",
     "table_html",
+    "thin",
     "value_html",
     "value_text",
     "verdict_of",
@@ -144,6 +154,7 @@ __getattr__, __dir__ = lazy_exports(
         "CLAIM_NAMES": "captions",
         "COLORS": "plots",
         "MATRIX_COLUMNS": "html",
+        "Margins": "figure_layout",
         "NAMES": "plots",
         "Pct": "html",
         "Raw": "html",
@@ -167,6 +178,7 @@ __getattr__, __dir__ = lazy_exports(
         "disturbance_error_figure": "plots",
         "disturbance_torque_figure": "plots",
         "experiments_section": "experiments",
+        "fixed_margins": "figure_layout",
         "fmt_num": "html",
         "fmt_pct": "html",
         "heatmap_html": "html",
@@ -175,6 +187,7 @@ __getattr__, __dir__ = lazy_exports(
         "human_name": "values",
         "inline_html": "notebook",
         "joints_text": "summary",
+        "log_decades": "figure_layout",
         "machine_text": "summary",
         "matrix_html": "html",
         "metric": "captions",
@@ -188,6 +201,7 @@ __getattr__, __dir__ = lazy_exports(
         "plot_disturbance_torque": "plots",
         "plot_monte_carlo": "plots",
         "plot_step": "plots",
+        "pow10_label": "figure_layout",
         "quick_mode": "notebook",
         "region_text": "summary",
         "render_report": "html",
@@ -196,6 +210,7 @@ __getattr__, __dir__ = lazy_exports(
         "summary_card": "html",
         "summary_items": "summary",
         "table_html": "html",
+        "thin": "figure_layout",
         "value_html": "values",
         "value_text": "values",
         "verdict_of": "summary",
@@ -205,6 +220,7 @@ __getattr__, __dir__ = lazy_exports(
     (
         "captions",
         "experiments",
+        "figure_layout",
         "guarantee",
         "html",
         "notebook",
