@@ -8,8 +8,9 @@ stage functions wrapped in timers where the pipeline looks them up (:data:`HOOKS
 time is *exclusive*: the LMI solves inside the cutting planes count as "LMI", not twice.
 Wall and CPU time (this process, all threads; :func:`time.process_time`) are recorded per
 stage; "other" is the rest of the command's wall time (imports, argument parsing, loading the
-robot, printing). Work done in pool workers is counted in the wall time of the stage that
-waits for it, not in its CPU time. A hook whose target no longer exists stops the run with its
+robot, printing). Work done in pool workers or forked children (the worst case and the λ
+bound beside the fresh-plant check) is counted in the wall time of the stage that waits for it
+("forked checks (wait)" for the latter), not in its CPU time. A hook whose target no longer exists stops the run with its
 name, so that the table cannot silently lose a stage.
 """
 
@@ -53,6 +54,7 @@ HOOKS: tuple[tuple[str, str, str], ...] = (
     ("rbctrl.report.plots", "plot_disturbance_torque", "plots"),
     ("rbctrl.report.plots", "plot_monte_carlo", "plots"),
     ("rbctrl.cli.demo", "run_animate", "animation"),
+    ("rbctrl.pipeline._beside", "Beside.result", "forked checks (wait)"),
     ("rbctrl.cli.demo", "write_report", "report"),
 )
 
@@ -98,10 +100,13 @@ def _child(args: list[str], out_json: Path) -> int:
     t0, c0 = time.perf_counter(), time.process_time()
     clock = _Clock()
     for module, attr, stage in HOOKS:
-        mod = importlib.import_module(module)
-        if not hasattr(mod, attr):
+        owner = importlib.import_module(module)
+        *path, name = attr.split(".")
+        for part in path:  # a method: "Class.method"
+            owner = getattr(owner, part, None)
+        if owner is None or not hasattr(owner, name):
             raise SystemExit(f"stages: hook {module}.{attr} ({stage}) no longer exists")
-        setattr(mod, attr, clock.wrap(getattr(mod, attr), stage))
+        setattr(owner, name, clock.wrap(getattr(owner, name), stage))
     from rbctrl.cli.main import main
 
     status = main(args)

@@ -22,7 +22,10 @@ def test_a_nested_stage_leaves_its_parent():
 def test_every_hook_names_a_function_of_the_pipeline():
     """Each hook's target exists where the pipeline looks it up, so no stage is lost."""
     for module, attr, _ in stages.HOOKS:
-        assert callable(getattr(importlib.import_module(module), attr)), (module, attr)
+        owner = importlib.import_module(module)
+        for part in attr.split("."):
+            owner = getattr(owner, part)
+        assert callable(owner), (module, attr)
 
 
 def test_stage_table_has_a_column_per_job_and_a_dash_for_a_missing_stage():
