@@ -10,8 +10,8 @@ Wall and CPU time (this process, all threads; :func:`time.process_time`) are rec
 stage; "other" is the rest of the command's wall time (imports, argument parsing, loading the
 robot, printing). Work done in pool workers or forked children (the worst case and the λ
 bound beside the fresh-plant check) is counted in the wall time of the stage that waits for it
-("forked checks (wait)" for the latter), not in its CPU time. A hook whose target no longer exists stops the run with its
-name, so that the table cannot silently lose a stage.
+("forked checks (wait)" for the latter), not in its CPU time. A hook whose target no longer
+exists stops the run with its name, so that the table cannot silently lose a stage.
 """
 
 from __future__ import annotations
