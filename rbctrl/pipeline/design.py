@@ -254,16 +254,16 @@ def run_design(
         unc = run_uncertainty(robot, uncertainty=uncertainty, sampling=sampling, verbose=verbose)
     seed = unc.samples.seed
     method = synthesis.method
-    poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"
-    if method in unc.polytopes:
-        poly = unc.polytopes[method]
-        cov = unc.coverage[poly.method]
-    else:
+    poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
+    poly = unc.polytopes[method] if method in unc.polytopes else None
+    cov = None if poly is None else unc.coverage[poly.method]
+    if poly is None:
         poly = build_polytope(unc.samples, method)
-        if poly.method == "hybrid":  # scaled to hold CALIBRATION_SHARE of independent draws
-            count = CALIBRATION_DRAWS["quick" if synthesis.quick else "full"]
-            pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
-            poly = calibrate(poly, pts, CALIBRATION_SHARE)
+    if poly.method == "hybrid":  # scaled to hold CALIBRATION_SHARE of independent draws
+        count = CALIBRATION_DRAWS["quick" if synthesis.quick else "full"]
+        pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
+        poly, cov = calibrate(poly, pts, CALIBRATION_SHARE), None
+    if cov is None:
         cov = coverage(poly, unc.fresh)
     kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
     if synthesis.bounds_gain:

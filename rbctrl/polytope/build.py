@@ -27,8 +27,11 @@ __all__ = [
 
 #: Vertex cap of the default polytope (the synthesis cost grows linearly with it).
 DEFAULT_MAX_VERTICES = 64
-#: Vertex count of the PCA fallback of ``"auto"`` (keeps 6–7-joint syntheses in seconds).
+#: Vertex count of a PCA box (``"pca"`` with the default cap keeps 6–7-joint syntheses short).
 AUTO_PCA_VERTICES = 16
+#: ``"auto"`` takes the box up to this many joints (when it fits ``max_vertices``), else the
+#: calibrated hybrid set (issue 19: it holds ≥ 99.9 % of fresh draws at 6–7 joints).
+AUTO_BOX_JOINTS = 2
 POLYTOPE_METHODS = ("auto", "box", "pca", "paper", "ellipsoid", "hybrid")
 
 
@@ -188,8 +191,8 @@ def build_polytope(
             :class:`~rbctrl.polytope.ellipsoid.EllipsoidSet`, not a Polytope), ``"hybrid"``
             (a PCA box plus a norm-bounded residual, :func:`rbctrl.polytope.hybrid.hybrid_set`,
             uncalibrated: :func:`rbctrl.pipeline.design.run_design` calibrates it), or
-            ``"auto"``: the box when it fits ``max_vertices``, else a PCA box
-            with at most :data:`AUTO_PCA_VERTICES` vertices.
+            ``"auto"``: the box up to :data:`AUTO_BOX_JOINTS` joints when it fits
+            ``max_vertices``, else the hybrid set.
         max_vertices: Vertex cap.
         margin: Relative padding of the box edges.
     """
@@ -214,8 +217,11 @@ def build_polytope(
         from rbctrl.polytope.hybrid import hybrid_set
 
         return hybrid_set(samples)
-    try:
-        return box_polytope(samples, max_vertices=max_vertices, margin=margin)
-    except PolytopeError:
-        cap = min(max_vertices, AUTO_PCA_VERTICES)
-        return pca_polytope(samples, max_vertices=cap, margin=margin)
+    if samples.eta.shape[-1] <= AUTO_BOX_JOINTS:
+        try:
+            return box_polytope(samples, max_vertices=max_vertices, margin=margin)
+        except PolytopeError:
+            pass
+    from rbctrl.polytope.hybrid import hybrid_set
+
+    return hybrid_set(samples, margin=margin)

@@ -43,8 +43,10 @@ __all__ = [
     "DEFAULT_BOX_RANK",
     "HybridFrame",
     "HybridSet",
+    "RESIDUALS",
     "calibrate",
     "hybrid_set",
+    "residual_matrices",
 ]
 
 #: Principal directions in the box (2^r corners, each a block of the LMI): 4 up to six joints,
@@ -58,6 +60,10 @@ BOX_PART = 0.1
 CHECK_AXES = 2
 #: Variance (relative to the largest) below which a residual direction is dropped.
 FLAT_RTOL = 1e-18
+#: Floor of the full block's second moment (relative to its largest eigenvalue).
+BLOCK_RTOL = 1e-9
+#: Residual descriptions of :func:`hybrid_set`.
+RESIDUALS = ("block", "ellipsoid")
 
 
 @dataclass(frozen=True)
@@ -80,16 +86,34 @@ class HybridFrame:
     res_center: np.ndarray
     res_basis: np.ndarray
     sigma: float
+    block: np.ndarray | None = None
+    phi_scale: float = 1.0
+
+    @property
+    def n(self) -> int:
+        """Joints: len(idx) = n² + n(n + 1)/2."""
+        return int(round((np.sqrt(1 + 24 * len(self.idx)) - 1) / 6))
+
+    def residual_gauge(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Gauge of residuals ρ (rows, z-coordinates) and their distance off the set's
+        subspace: ‖ξ‖ of the ellipsoid, or ‖F⁻¹[δη, δφ/φ_s]‖₂ of the full block (which
+        holds every residual direction: distance 0)."""
+        if self.block is None:
+            xi, *_ = np.linalg.lstsq(self.res_basis, rho.T, rcond=None)
+            off = np.linalg.norm(rho - (self.res_basis @ xi).T, axis=1)
+            return np.linalg.norm(xi, axis=0), off
+        d = residual_matrices(rho, self.idx, self.scale, self.n, self.phi_scale)
+        g = np.linalg.norm(np.linalg.solve(self.block, d), ord=2, axis=(1, 2))
+        return g, np.zeros(len(rho))
 
     def gauge(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """g(z) of points p (shape (P, 2n²)) and their distance off the set's subspace."""
         z = (np.asarray(points, dtype=float)[:, self.idx] - self.mean) / self.scale
         t = z @ self.basis
         rho = z - t @ self.basis.T - self.res_center
-        xi, *_ = np.linalg.lstsq(self.res_basis, rho.T, rcond=None)
-        off = np.linalg.norm(rho - (self.res_basis @ xi).T, axis=1)
+        g, off = self.residual_gauge(rho)
         box = np.max(np.abs(t - self.t0) / self.half, axis=1)
-        return np.maximum(box, np.linalg.norm(xi, axis=0)), off
+        return np.maximum(box, g), off
 
     def contains(self, points: np.ndarray, *, rtol: float = 1e-9) -> np.ndarray:
         """Membership: g ≤ σ(1 + rtol) and on the subspace to rtol·(1 + ‖z‖ scale)."""
@@ -136,18 +160,31 @@ class HybridSet:
         """k, the dimension of the residual ξ."""
         return int(self.directions.shape[0])
 
+    @property
+    def block(self) -> tuple[np.ndarray, float] | None:
+        """(σF, φ_s) of a full-block residual: [δη, δφ] = σFΔ·diag(I, φ_s I), ‖Δ‖₂ ≤ 1;
+        None for an ellipsoid."""
+        f = self.frame
+        return None if f.block is None else (f.sigma * f.block, f.phi_scale)
+
     def points(self) -> np.ndarray:
         """The check models as points p = [vec η; vec φ]."""
         return np.array([np.concatenate([v.eta.ravel(), v.phi.ravel()]) for v in self.vertices])
 
     def model(self, u: np.ndarray, xi: np.ndarray) -> Vertex:
-        """The model at box coordinates u ∈ [−1, 1]^r (relative) and residual ξ (‖ξ‖ ≤ 1)."""
+        """The model at box coordinates u ∈ [−1, 1]^r (relative) and residual ξ (‖ξ‖ ≤ 1;
+        for a full block, Δ of shape (n, 2n), ‖Δ‖₂ ≤ 1)."""
         f = self.frame
         z = f.basis @ (f.t0 + f.sigma * np.asarray(u) * f.half) + f.res_center
-        z = z + f.sigma * f.res_basis @ np.asarray(xi, dtype=float)
         n = self.n
+        if f.block is None:
+            z = z + f.sigma * f.res_basis @ np.asarray(xi, dtype=float)
         p = expand_coordinates((f.mean + f.scale * z)[None], f.idx, n)[0]
-        return error_model(p[: n * n].reshape(n, n), p[n * n :].reshape(n, n))
+        eta, phi = p[: n * n].reshape(n, n), p[n * n :].reshape(n, n)
+        if f.block is not None:
+            d = f.sigma * f.block @ np.asarray(xi, dtype=float)
+            eta, phi = eta + d[:, :n], phi + f.phi_scale * d[:, n:]
+        return error_model(eta, phi)
 
     def to_dict(self) -> dict:
         """JSON-ready corners, residual directions and σ."""
@@ -158,6 +195,26 @@ class HybridSet:
             "centers": [{"eta": v.eta.tolist(), "phi": v.phi.tolist()} for v in self.centers],
             "directions": self.directions.tolist(),
         }
+
+
+def residual_matrices(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
+    """Residuals ρ (rows, z-coordinates) as matrices [δη, δφ/φ_s], shape (P, n, 2n)."""
+    d = expand_coordinates(np.asarray(rho) * scale, idx, n)
+    nn = n * n
+    eta, phi = d[:, :nn].reshape(-1, n, n), d[:, nn:].reshape(-1, n, n) / phi_scale
+    return np.concatenate([eta, phi], axis=2)
+
+
+def _residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
+    """F = ρ_max M^{1/2} (symmetric root), M the second moment E[δδᵀ] of the residual
+    matrices δ = [δη, δφ/φ_s], ρ_max the largest ‖M^{-1/2}δ‖₂: every row of ``rho`` then
+    has δ = FΔ with ‖Δ‖₂ ≤ 1."""
+    d = residual_matrices(rho, idx, scale, n, phi_scale)
+    lam, V = np.linalg.eigh(np.einsum("kij,klj->il", d, d) / max(len(d), 1))
+    lam = np.maximum(lam, BLOCK_RTOL * max(float(lam[-1]), 1e-300))
+    root = (V * np.sqrt(lam)) @ V.T
+    radius = float(np.linalg.norm(np.linalg.solve(root, d), ord=2, axis=(1, 2)).max())
+    return root * max(radius, 1e-300)
 
 
 def _residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:
@@ -193,6 +250,7 @@ def hybrid_set(
     margin: float = 0.01,
     sigma: float | None = None,
     scaling: str = "lmi",
+    residual: str = "block",
 ) -> HybridSet:
     """The box-plus-residual set holding every build sample, scaled by σ.
 
@@ -206,10 +264,18 @@ def hybrid_set(
         scaling: s of z = (c − m)/s: ``"lmi"`` (1 on η, max|φ| on φ: the units in which
             the LMI sees B and B₁, so the box takes the directions that move the H∞ norm
             most) or ``"standard"`` (each coordinate's standard deviation).
+        residual: ``"block"`` (default): the residual matrices δ = [δη, δφ/φ_s] (φ_s the
+            largest |φ|) in {FΔ : ‖Δ‖₂ ≤ σ}, Δ a full n×2n block, F from their second
+            moment (one scalar multiplier eliminates it, Petersen 1987; it bounds the
+            residual's effect by its largest singular value, where an ellipsoid over the
+            2n² − r residual coordinates bounds it by the sum over its axes), or
+            ``"ellipsoid"`` (``method``'s ellipsoid over the residual coordinates).
 
     Raises:
-        PolytopeError: Bad rank, method, margin or σ, or samples that do not vary.
+        PolytopeError: Bad rank, method, margin, σ or residual, or samples that do not vary.
     """
+    if residual not in RESIDUALS:
+        raise PolytopeError(f"unknown residual {residual!r} (block or ellipsoid)", value=residual)
     if method not in ELLIPSOID_METHODS:
         raise PolytopeError(f"unknown residual method {method!r}", value=method)
     if not margin >= 0 or (sigma is not None and not sigma >= 1.0):
@@ -239,12 +305,20 @@ def hybrid_set(
     lo, hi = t.min(0), t.max(0)
     t0, half = 0.5 * (lo + hi), np.maximum(0.5 * (hi - lo), 1e-300)
     # The residual in an orthonormal basis Q of the complement of V_r (exactly ⟂ V_r).
+    s = float(1.0 + margin if sigma is None else sigma)
+    kept = float((sv[: int(rank)] ** 2).sum() / (sv**2).sum())
+    if residual == "block":
+        phi_s = max(float(np.abs(samples.phi).max()), 1e-300)
+        F = _residual_block(z - t @ basis.T, idx, scale, n, phi_s)
+        d = len(idx)
+        frame = HybridFrame(
+            idx, mean, scale, basis, t0, half, np.zeros(d), np.zeros((d, 0)), s, F, phi_s
+        )
+        return _assemble(frame, n, "block", kept)
     Q = np.linalg.svd(np.eye(len(basis)) - basis @ basis.T)[0][:, : len(basis) - int(rank)]
     c_y, L_y = _residual_ellipsoid(z @ Q, method)
     c_rho, L_rho = Q @ c_y, Q @ L_y
-    s = float(1.0 + margin if sigma is None else sigma)
     frame = HybridFrame(idx, mean, scale, basis, t0, half, c_rho, L_rho, s)
-    kept = float((sv[: int(rank)] ** 2).sum() / (sv**2).sum())
     return _assemble(frame, n, method, kept)
 
 
@@ -260,6 +334,17 @@ def _assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet
     dirs_c = expand_coordinates((f.sigma * f.scale[:, None] * f.res_basis).T, f.idx, n)
     dirs = dirs_c.reshape(-1, 2, n, n)  # rows [vec η_k; vec φ_k]
     checks = list(centers)
+    if f.block is not None:  # Δ = ±[I, 0] and ±[0, I]: δη = ±σF, δφ = ±σφ_sF (F symmetric)
+        for sgn in (1.0, -1.0):
+            d = sgn * f.sigma * f.block
+            checks.append(error_model(center.eta + d, center.phi))
+            checks.append(error_model(center.eta, center.phi + f.phi_scale * d))
+        desc = (
+            f"box in {r} principal directions ({100 * kept:.1f} % of the variance) plus a "
+            f"full-block residual [d_eta, d_phi/{f.phi_scale:.3g}] = F Delta, "
+            f"||Delta||_2 <= 1, scale {f.sigma:.4g}"
+        )
+        return HybridSet("hybrid", tuple(checks), desc, frame, centers, center, dirs, method, kept)
     longest = np.argsort(-np.linalg.norm(f.res_basis, axis=0))[: CHECK_AXES * n]
     for d in dirs[np.sort(longest)]:
         for sgn in (1.0, -1.0):
@@ -291,12 +376,10 @@ def calibrate(
     f = uset.frame
     z = (np.asarray(points, dtype=float)[:, f.idx] - f.mean) / f.scale
     t = z @ f.basis
-    rho = z - t @ f.basis.T - f.res_center
-    xi, *_ = np.linalg.lstsq(f.res_basis, rho.T, rcond=None)
-    off = np.linalg.norm(rho - (f.res_basis @ xi).T, axis=1)
+    g_res, off = f.residual_gauge(z - t @ f.basis.T - f.res_center)
     ok = off <= 1e-9 * (1.0 + len(f.half) + f.res_basis.shape[1])
     gb = np.where(ok, np.max(np.abs(t - f.t0) / f.half, axis=1) / f.sigma, np.inf)
-    gr = np.where(ok, np.linalg.norm(xi, axis=0) / f.sigma, np.inf)
+    gr = np.where(ok, g_res / f.sigma, np.inf)
     P = len(gb)
     need = int(np.ceil(share * P))
     if not 0.0 < box_part < 1.0:
@@ -312,6 +395,7 @@ def calibrate(
             **f.__dict__,
             "half": f.half * sb * (1.0 + 1e-9),
             "res_basis": f.res_basis * sr * (1.0 + 1e-9),
+            "block": None if f.block is None else f.block * sr * (1.0 + 1e-9),
         }
     )
     out = _assemble(frame, uset.n, uset.residual_method, uset.explained)

@@ -120,7 +120,11 @@ def build_norm_bounded(uset, region, C, D, s_w: float, multipliers: int | str = 
     eta_k, phi_k = uset.directions[:, 0], uset.directions[:, 1] / s_w
     G_eta = np.einsum("kij,klj->il", eta_k, eta_k)
     G_phi = np.einsum("kij,klj->il", phi_k, phi_k)
-    n_eps = {1: 1, 2: 2, "full": 0}[multipliers]
+    block = getattr(uset, "block", None)
+    # A full block FΔ commutes with scalars only: one multiplier (F, w's scale φ_s/s_w).
+    n_eps = 1 if block is not None else {1: 1, 2: 2, "full": 0}[multipliers]
+    if block is not None:
+        block = (np.asarray(block[0], dtype=float), float(block[1]) / s_w)
     stack = None
     if n_eps == 0:  # [N_1 ... N_r] permuted so that H(I_r ⊗ S)Hᵀ = L(S ⊗ I_r)Lᵀ
         Nk = np.concatenate([eta_k, phi_k], axis=2)  # (r, n, 2n)
@@ -137,7 +141,7 @@ def build_norm_bounded(uset, region, C, D, s_w: float, multipliers: int | str = 
     eye = np.eye(N)
     prog.add_terms("W>0", np.zeros((N, N)), [("W", -0.5 * eye, eye, 1)])
     for c, v in enumerate(centers):
-        _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack)
+        _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack, block)
     c = np.zeros(prog.nx)
     c[prog.offsets["mu"][0]] = 1.0
     return prog, c
@@ -149,9 +153,10 @@ def _eps_name(stem: str, i: int, c: int) -> str:
     return f"{stem}{i}" if c == 0 else f"{stem}{i}@{c}"
 
 
-def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack) -> None:
+def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack, block) -> None:
     """The H∞ block "hinf[c]" and the region blocks "region{j}[c]" of centre c (its own
-    (B₀, B₁₀), the shared residual H with its own multipliers)."""
+    (B₀, B₁₀), the shared residual H with its own multipliers). ``block``: (F, φ_s/s_w)
+    of a full-block residual [δη, δφ/s_w] = FΔ·diag(I, (φ_s/s_w)I), or None."""
     n = v.n
     N, p = 2 * n, C.shape[0]
     A, B0, B10 = v.A, v.B, v.B1 / s_w
@@ -169,6 +174,9 @@ def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack
     if n_eps == 0:  # D-scaling S ≻ 0 of the repeated block ξ ⊗ I_2n (h: the scale of stack)
         h = max(float(np.sqrt(np.linalg.norm(G_eta + G_phi, 2))), 1e-300)
         groups = [(None, h, h, _eps_name("S", 0, c), np.hstack([Eu, Ee]))]
+    elif block is not None:  # E = h·diag(I, (φ_s/s_w)I) [u; w], H = [0; F/h]
+        h = max(float(np.linalg.norm(block[0], 2)), 1e-300)
+        groups = [(block[0] / h, h, h * block[1], _eps_name("eps", 0, c), np.hstack([Eu, Ee]))]
     elif n_eps == 1:
         F = _factor(G_eta + G_phi)
         h = max(float(np.linalg.norm(F, 2)), 1e-300)
@@ -209,7 +217,7 @@ def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack
             np.zeros((1, 1)),
             [(name, -0.5 * one, one, 1)],
         )
-    Fr0 = _factor(G_eta)
+    Fr0 = _factor(G_eta) if block is None else block[0]  # δη = FΔ₁, ‖Δ₁‖₂ ≤ 1
     hr = max(float(np.linalg.norm(Fr0, 2)), 1e-300)
     Fh = low @ Fr0 / hr
     for j, (Lc, Mc) in enumerate(chars):
@@ -305,6 +313,7 @@ def synthesize_norm_bounded(
     if solver not in _CHAIN:
         raise InvalidInputError(f"solver must be one of {', '.join(_CHAIN)}", value=solver)
     n = uset.n
+    used = 1 if getattr(uset, "block", None) is not None else multipliers
     C, D = weights.matrices(n)
     s_w = max(float(np.abs(v.B1).max()) for v in uset.vertices) or 1.0
     t0 = time.perf_counter()
@@ -340,7 +349,7 @@ def synthesize_norm_bounded(
             attempts[-1] += ":refused"
             why = str(exc)
             continue
-        k = {1: 1, 2: 2, "full": 0}[multipliers]
+        k = {1: 1, 2: 2, "full": 0}[used]
         n_c = len(getattr(uset, "centers", (None,)))
         eps = tuple(
             float(x[prog.offsets[_eps_name("eps", i, c)][0]]) for c in range(n_c) for i in range(k)
@@ -357,7 +366,7 @@ def synthesize_norm_bounded(
             mode="robust",
             iterations=sol.iterations,
             attempts=tuple(attempts),
-            multipliers=multipliers,
+            multipliers=used,
             epsilon=eps,
             n_directions=uset.rank,
         )

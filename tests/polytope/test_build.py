@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import PolytopeError
-from rbctrl.polytope.build import build_polytope
+from rbctrl.polytope.build import _points, build_polytope
 from rbctrl.polytope.coverage import coverage, in_hull
 
 
@@ -40,11 +40,13 @@ def test_pca_contains_its_subspace(rr_samples):
 
 
 def test_cap_and_unknown_method(rr_samples):
-    """Over the vertex cap or with an unknown method, PolytopeError is raised."""
+    """Over the vertex cap or with an unknown method, PolytopeError is raised; ``auto``
+    over the cap falls back to the hybrid set, which holds every build sample."""
     build, _ = rr_samples
     with pytest.raises(PolytopeError, match="max_vertices"):
         build_polytope(build, "box", max_vertices=16)
     with pytest.raises(PolytopeError, match="unknown"):
         build_polytope(build, "hull")
     auto = build_polytope(build, "auto", max_vertices=16)
-    assert auto.method == "pca" and len(auto.vertices) == 16
+    assert auto.method == "hybrid"
+    assert auto.frame.contains(_points(build)).all()

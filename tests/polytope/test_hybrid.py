@@ -7,13 +7,26 @@ import pytest
 
 from rbctrl.errors import PolytopeError
 from rbctrl.polytope.build import _points, build_polytope
-from rbctrl.polytope.hybrid import calibrate, hybrid_set
+from rbctrl.polytope.hybrid import calibrate, hybrid_set, residual_matrices
 
 
-@pytest.fixture(scope="module")
-def rr_hybrid(rr_samples):
+@pytest.fixture(scope="module", params=["block", "ellipsoid"])
+def rr_hybrid(rr_samples, request):
     build, _ = rr_samples
-    return hybrid_set(build, rank=2)
+    return hybrid_set(build, rank=2, residual=request.param)
+
+
+def unit_residual(hs, rng, points) -> np.ndarray:
+    """A residual of gauge 1: ξ on the unit sphere, or for a full block the Δ (‖Δ‖₂ = 1) of
+    a random build sample's residual (on the residual subspace, its φ part symmetric)."""
+    if hs.block is None:
+        xi = rng.normal(size=hs.rank)
+        return xi / np.linalg.norm(xi)
+    f = hs.frame
+    z = (points[rng.integers(len(points))][None, f.idx] - f.mean) / f.scale
+    rho = z - (z @ f.basis) @ f.basis.T
+    delta = np.linalg.solve(hs.block[0], residual_matrices(rho, f.idx, f.scale, 2, f.phi_scale))
+    return delta[0] / np.linalg.norm(delta[0], 2)
 
 
 def test_every_build_sample_lies_inside(rr_samples, rr_hybrid):
@@ -24,20 +37,19 @@ def test_every_build_sample_lies_inside(rr_samples, rr_hybrid):
     assert rr_hybrid.frame.contains(_points(build)).all()
 
 
-def test_members_are_inside_and_a_scaled_residual_is_not(rr_hybrid):
+def test_members_are_inside_and_a_scaled_residual_is_not(rr_samples, rr_hybrid):
     """model(u, ξ) with |u| ≤ 1, ‖ξ‖ ≤ 1 is inside; with ‖ξ‖ = 1.02 (u = 0) it is outside,
     and its gauge is 1.02 σ (the decomposition into box and residual is unique)."""
     rng = np.random.default_rng(0)
-    k, r = rr_hybrid.rank, rr_hybrid.frame.basis.shape[1]
+    r = rr_hybrid.frame.basis.shape[1]
     inside = []
+    pts = _points(rr_samples[0])
     for _ in range(50):
-        xi = rng.normal(size=k)
-        xi /= np.linalg.norm(xi)
-        v = rr_hybrid.model(rng.uniform(-1, 1, r), xi * rng.uniform() ** (1 / k))
+        xi = unit_residual(rr_hybrid, rng, pts) * rng.uniform()
+        v = rr_hybrid.model(rng.uniform(-1, 1, r), xi)
         inside.append(np.concatenate([v.eta.ravel(), v.phi.ravel()]))
     assert rr_hybrid.frame.contains(np.array(inside)).all()
-    xi = rng.normal(size=k)
-    v = rr_hybrid.model(np.zeros(r), 1.02 * xi / np.linalg.norm(xi))
+    v = rr_hybrid.model(np.zeros(r), 1.02 * unit_residual(rr_hybrid, rng, pts))
     p = np.concatenate([v.eta.ravel(), v.phi.ravel()])[None]
     assert not rr_hybrid.frame.contains(p)[0]
     assert rr_hybrid.frame.gauge(p)[0][0] == pytest.approx(1.02 * rr_hybrid.frame.sigma, rel=1e-6)
@@ -77,3 +89,24 @@ def test_bad_arguments_raise(rr_samples):
     with pytest.raises(PolytopeError):
         calibrate(hybrid_set(build, rank=1), _points(build), 0.99, box_part=1.5)
     assert build_polytope(build, "hybrid").method == "hybrid"
+
+
+def test_block_residual_holds_every_build_residual(rr_samples):
+    """For the full block, every build sample's residual matrix is FΔ with ‖Δ‖₂ ≤ 1 (the
+    gauge is the spectral norm, so a doubled residual has twice the gauge) and the frame
+    puts no point off its subspace."""
+    build, _ = rr_samples
+    hs = hybrid_set(build, rank=1, residual="block")
+    f = hs.frame
+    z = (_points(build)[:, f.idx] - f.mean) / f.scale
+    rho = z - (z @ f.basis) @ f.basis.T
+    g, off = f.residual_gauge(rho)
+    assert g.max() <= 1.0 + 1e-9 and g.max() >= 0.999  # F is as small as the samples allow
+    np.testing.assert_allclose(f.residual_gauge(2 * rho)[0], 2 * g, rtol=1e-9)
+    assert off.max() == 0.0
+
+
+def test_unknown_residual_is_refused(rr_samples):
+    """A residual other than block or ellipsoid raises PolytopeError."""
+    with pytest.raises(PolytopeError, match="residual"):
+        hybrid_set(rr_samples[0], residual="box")

@@ -84,11 +84,20 @@ def test_bad_arguments_raise(rr_set):
         synthesize_norm_bounded(rr_set, solver="MOSEK")
 
 
-@pytest.fixture(scope="module")
-def rr_hybrid():
+@pytest.fixture(scope="module", params=["block", "ellipsoid"])
+def rr_hybrid(request):
     rr = Robot.from_name("rr_planar")
     spec = load_spec(rr, locate_robot("rr_planar").uncertainty)
-    return hybrid_set(sample_error_models(rr, spec, 300, 60, seed=3), rank=2)
+    return hybrid_set(sample_error_models(rr, spec, 300, 60, seed=3), rank=2, residual=request.param)
+
+
+def unit_residual(hs, rng) -> np.ndarray:
+    """ξ on the unit sphere, or for a full block a random Δ (n×2n) with ‖Δ‖₂ = 1."""
+    if hs.block is None:
+        xi = rng.normal(size=hs.rank)
+        return xi / np.linalg.norm(xi)
+    delta = rng.normal(size=(hs.n, 2 * hs.n))
+    return delta / np.linalg.norm(delta, 2)
 
 
 @pytest.fixture(scope="module")
@@ -109,8 +118,7 @@ def test_hybrid_brl_holds_at_every_corner_with_random_residuals(rr_hybrid, rr_hy
     us = [*(u for u in corners for _ in range(40)), *rng.uniform(-1, 1, (100, r))]
     worst = -np.inf
     for u in us:
-        xi = rng.normal(size=hs.rank)
-        v = hs.model(u, xi / np.linalg.norm(xi))
+        v = hs.model(u, unit_residual(hs, rng))
         Acl = v.A - v.B @ res.K
         H = Acl @ res.W + res.W @ Acl.T + v.B1 @ v.B1.T / res.gamma**2
         H += res.W @ Ccl.T @ Ccl @ res.W
@@ -127,14 +135,16 @@ def test_hybrid_members_stay_within_gamma(rr_hybrid, rr_hybrid_design):
     r = hs.frame.basis.shape[1]
     norms = []
     for _ in range(200):
-        xi = rng.normal(size=hs.rank)
-        xi *= rng.uniform() ** (1 / hs.rank) / np.linalg.norm(xi)
+        xi = unit_residual(hs, rng) * rng.uniform() ** 0.5
         v = hs.model(rng.choice([-1.0, 1.0], r) * rng.uniform(0.5, 1, r), xi)
         norms.append(hinf_norm(*closed_loop(v, res.K, C, D)))
         assert in_region(np.linalg.eigvals(v.A - v.B @ res.K), res.region)
     assert max(norms) <= res.gamma * (1 + 1e-4)
     assert max(norms) >= 0.3 * res.gamma
-    assert len(res.epsilon) == 0 and res.multipliers == "full"
+    if hs.block is None:  # the D-scaling S of each corner
+        assert len(res.epsilon) == 0 and res.multipliers == "full"
+    else:  # a full block: one scalar per corner
+        assert len(res.epsilon) == len(hs.centers) and res.multipliers == 1
 
 
 def test_full_scaling_is_never_worse_than_two_multipliers(rr_set):
