@@ -88,7 +88,9 @@ def test_bad_arguments_raise(rr_set):
 def rr_hybrid(request):
     rr = Robot.from_name("rr_planar")
     spec = load_spec(rr, locate_robot("rr_planar").uncertainty)
-    return hybrid_set(sample_error_models(rr, spec, 300, 60, seed=3), rank=2, residual=request.param)
+    return hybrid_set(
+        sample_error_models(rr, spec, 300, 60, seed=3), rank=2, residual=request.param
+    )
 
 
 def unit_residual(hs, rng) -> np.ndarray:
