@@ -1,25 +1,30 @@
 """Issue 19's first "Done when": the set of a full design against the worst plant found.
 
-Usage: python benchmarks/certset.py [--arms ur5,panda,xarm7] [--polytope hybrid]
+Usage: python benchmarks/certset.py [--arms ur5,panda,xarm7] [--polytope auto]
 [--baseline] [--quick] [--json FILE]
 
 For each arm one full design (``rbctrl.pipeline.design.run_design``) with the named set;
 printed per arm: the set, its coverage on independent fresh draws with the 95 %
 Clopper–Pearson interval, γ, the worst fresh-plant norm (independent parameter draws, each
 at its worst state), the worst-case search's norm, γ over the larger of the two, and the
-design's wall time. ``--baseline`` also runs the default design of each arm (the
-side-by-side design time). The bar: coverage ≥ 99.9 % and γ/worst ≤ 1.5.
+design's wall and CPU time. ``--baseline`` also runs the 16-vertex PCA box with cutting
+planes (the default before issue 19's set; the side-by-side design time).
+The bar: coverage ≥ 99.9 % and γ/worst ≤ 1.5.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import time
 from pathlib import Path
 
 from rbctrl.pipeline.design import run_design
+from rbctrl.pipeline.uncertainty import run_uncertainty
+from rbctrl.polytope.build import AUTO_PCA_VERTICES, build_polytope
+from rbctrl.polytope.coverage import coverage
 from rbctrl.synthesis.options import SynthesisOptions
 
 BAR_COVERAGE, BAR_RATIO = 0.999, 1.5
@@ -28,9 +33,17 @@ BAR_COVERAGE, BAR_RATIO = 0.999, 1.5
 def measure(arm: str, polytope: str, quick: bool) -> dict:
     """One design of ``arm`` over ``polytope``: the row of the module docstring."""
     load = os.getloadavg()[0]
-    t0 = time.perf_counter()
-    run = run_design(arm, synthesis=SynthesisOptions(polytope=polytope, quick=quick))
-    wall = time.perf_counter() - t0
+    t0, c0 = time.perf_counter(), time.process_time()
+    unc = run_uncertainty(arm)
+    if polytope == "pca":  # the 16-vertex PCA box that "auto" gave before the hybrid set
+        pca = build_polytope(unc.samples, "pca", max_vertices=AUTO_PCA_VERTICES)
+        unc = dataclasses.replace(
+            unc,
+            polytopes={**unc.polytopes, "pca": pca},
+            coverage={**unc.coverage, "pca": coverage(pca, unc.fresh)},
+        )
+    run = run_design(arm, unc=unc, synthesis=SynthesisOptions(polytope=polytope, quick=quick))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     p, res, w = run.checks.polytope, run.result, run.checks.worst
     worst = max(run.check.worst_norm, w.norm)
     return {
@@ -46,6 +59,7 @@ def measure(arm: str, polytope: str, quick: bool) -> dict:
         "ratio": res.gamma / worst,
         "guarantee": run.checks.guarantee,
         "design_s": wall,
+        "design_cpu_s": cpu,
         "synthesis_s": res.solve_time,
         "load_before": load,
         "meets_bar": bool(p.coverage >= BAR_COVERAGE and res.gamma / worst <= BAR_RATIO),
@@ -57,10 +71,12 @@ def line(r: dict) -> str:
     lo, hi = r["coverage_ci"]
     ci = "" if lo is None else f" (95 % CI {100 * lo:.3f}-{100 * hi:.3f} %)"
     return (
-        f"{r['arm']:6s} {r['polytope']:9s} coverage {100 * r['coverage']:.3f} % of "
+        f"{r['arm']:6s} {r['polytope']:6s} {r['guarantee']}: coverage "
+        f"{100 * r['coverage']:.3f} % of "
         f"{r['coverage_draws']}{ci}; gamma {r['gamma']:.4g}, worst fresh {r['fresh_worst']:.4g}, "
         f"worst search {r['search_worst']:.4g}, ratio {r['ratio']:.3f}; design "
-        f"{r['design_s']:.0f} s (synthesis {r['synthesis_s']:.1f} s); "
+        f"{r['design_s']:.0f} s wall, {r['design_cpu_s']:.0f} s CPU "
+        f"(synthesis {r['synthesis_s']:.1f} s); "
         f"{'meets' if r['meets_bar'] else 'misses'} the bar | {r['set']}"
     )
 
@@ -68,14 +84,14 @@ def line(r: dict) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--arms", default="ur5,panda,xarm7")
-    parser.add_argument("--polytope", default="hybrid")
-    parser.add_argument("--baseline", action="store_true", help="also the default design")
+    parser.add_argument("--polytope", default="auto")
+    parser.add_argument("--baseline", action="store_true", help="also the PCA box design")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args(argv)
     rows = []
     for arm in args.arms.split(","):
-        kinds = [args.polytope] + (["auto"] if args.baseline else [])
+        kinds = [args.polytope] + (["pca"] if args.baseline else [])
         for kind in kinds:
             try:
                 rows.append(measure(arm, kind, args.quick))

@@ -115,8 +115,9 @@ def _parser() -> argparse.ArgumentParser:
         "--polytope",
         default="auto",
         choices=POLYTOPE_METHODS,
-        help="set of error models (auto: box for few joints, else PCA; ellipsoid: norm-bounded;"
-        " hybrid: PCA box plus a norm-bounded residual, calibrated)",
+        help="set of error models (auto: the box for 2 joints, else hybrid; hybrid: a box on"
+        " the leading principal directions plus a full-block norm-bounded residual, calibrated"
+        " on independent draws; pca: a 2^k-vertex PCA box; ellipsoid: norm-bounded)",
     )
     p.add_argument(
         "--alpha", type=float, default=DEFAULT_REGION.alpha, help="pole region: Re s < -alpha [1/s]"

@@ -9,18 +9,20 @@ independent entries c of p = [vec η; vec φ] (all of η, φ's upper triangle),
     |t_j − t_j^0| \\le σ h_j,\\ \\|ξ\\|_2 \\le σ\\},
 
 with V_r the r leading principal directions of the build samples (Jolliffe 2002), t their
-coordinates in a box of centre t⁰ and half-widths h, and the residual z − V_rV_rᵀz (on the
-orthogonal complement) in the ellipsoid {c_ρ + L_ρξ} of
-:func:`rbctrl.polytope.ellipsoid.ellipsoid_set`'s covariance or Khachiyan method. The
-decomposition z = V_r t + ρ is unique, so membership is exact: the *gauge*
-g(z) = max(maxⱼ |t_j − t_j^0|/h_j, ‖ξ(ρ)‖) is at most σ. With σ = 1 + margin every build
-sample is inside by construction; :func:`calibrate` rescales the box and the residual
-apart until an independent calibration batch lies inside at a stated share (issue 19:
+coordinates in a box of centre t⁰ and half-widths h, and the residual ρ = z − V_rV_rᵀz (on
+the orthogonal complement) in the ellipsoid {c_ρ + L_ρξ} of
+:func:`rbctrl.polytope.ellipsoid.ellipsoid_set`'s covariance or Khachiyan method, or (the
+default) ρ's matrix δ(ρ) = [δη, δφ/φ_s] in the full block {FΔ : ‖Δ‖₂ ≤ σ}
+(:mod:`rbctrl.polytope.residual`; the set is then {box models} + {FΔ}, in which the
+orthogonal decomposition is one admissible split, so its membership test is sufficient).
+The decomposition z = V_r t + ρ is unique: the *gauge* g(z) = max(maxⱼ |t_j − t_j^0|/h_j,
+‖ξ(ρ)‖ or ‖F⁻¹δ(ρ)‖₂) is at most σ. With σ = 1 + margin every build sample is inside by
+construction; :func:`calibrate` rescales the box and the residual apart until an independent calibration batch lies inside at a stated share (issue 19:
 coverage calibrated, not hoped for; the share printed is then measured on further
 independent draws).
 
 For the LMI (:mod:`rbctrl.synthesis.norm_bounded`) every corner of the box is a centre
-with the residual ellipsoid around it (Petersen's lemma per corner, each with its own
+with the residual around it (Petersen's lemma per corner, each with its own
 multiplier). The set is the hull of those corner ellipsoids, and the condition at the
 corners implies it everywhere: the Schur-form block is affine in the centre and the
 multipliers jointly, so the convex combination of the corner blocks is the block at the
@@ -35,7 +37,8 @@ import numpy as np
 
 from rbctrl.errors import PolytopeError
 from rbctrl.polytope.affine_box import expand_coordinates, independent_coordinates
-from rbctrl.polytope.ellipsoid import ELLIPSOID_METHODS, MVEE_ITER, MVEE_POINTS, khachiyan
+from rbctrl.polytope.ellipsoid import ELLIPSOID_METHODS
+from rbctrl.polytope.residual import residual_block, residual_ellipsoid, residual_matrices
 from rbctrl.polytope.vertex import Vertex, error_model
 
 __all__ = [
@@ -46,22 +49,18 @@ __all__ = [
     "RESIDUALS",
     "calibrate",
     "hybrid_set",
-    "residual_matrices",
 ]
 
-#: Principal directions in the box (2^r corners, each a block of the LMI): 4 up to six joints,
-#: 3 from seven (16 blocks of 7 joints double the synthesis time for a few % of γ).
-DEFAULT_BOX_RANK = {6: 4, 7: 3}
+#: Principal directions in the box (2^r corners, each a block of the LMI): 4 (with the
+#: full-block residual 16 blocks of 7 joints take about 9 s CPU; measured with seed 0,
+#: γ / worst fresh plant: Panda 1.507 with 3 and 1.502 with 4, xArm7 1.430 and 1.377).
+DEFAULT_BOX_RANK = {6: 4, 7: 4}
 #: Share of the outside budget 1 − share that :func:`calibrate` gives the box (the residual
 #: ellipsoid then takes the rest; a small box part keeps the residual, where the S-procedure
 #: is conservative, small).
 BOX_PART = 0.1
 #: Residual axes (longest first, this many per joint) whose ends join the check models.
 CHECK_AXES = 2
-#: Variance (relative to the largest) below which a residual direction is dropped.
-FLAT_RTOL = 1e-18
-#: Floor of the full block's second moment (relative to its largest eigenvalue).
-BLOCK_RTOL = 1e-9
 #: Residual descriptions of :func:`hybrid_set`.
 RESIDUALS = ("block", "ellipsoid")
 
@@ -197,51 +196,6 @@ class HybridSet:
         }
 
 
-def residual_matrices(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
-    """Residuals ρ (rows, z-coordinates) as matrices [δη, δφ/φ_s], shape (P, n, 2n)."""
-    d = expand_coordinates(np.asarray(rho) * scale, idx, n)
-    nn = n * n
-    eta, phi = d[:, :nn].reshape(-1, n, n), d[:, nn:].reshape(-1, n, n) / phi_scale
-    return np.concatenate([eta, phi], axis=2)
-
-
-def _residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
-    """F = ρ_max M^{1/2} (symmetric root), M the second moment E[δδᵀ] of the residual
-    matrices δ = [δη, δφ/φ_s], ρ_max the largest ‖M^{-1/2}δ‖₂: every row of ``rho`` then
-    has δ = FΔ with ‖Δ‖₂ ≤ 1."""
-    d = residual_matrices(rho, idx, scale, n, phi_scale)
-    lam, V = np.linalg.eigh(np.einsum("kij,klj->il", d, d) / max(len(d), 1))
-    lam = np.maximum(lam, BLOCK_RTOL * max(float(lam[-1]), 1e-300))
-    root = (V * np.sqrt(lam)) @ V.T
-    radius = float(np.linalg.norm(np.linalg.solve(root, d), ord=2, axis=(1, 2)).max())
-    return root * max(radius, 1e-300)
-
-
-def _residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:
-    """Centre c_ρ and basis L_ρ (in the coordinates of ``rho``'s columns) of an ellipsoid
-    holding every row of ``rho`` (radius 1)."""
-    mean = rho.mean(axis=0)
-    lam, V = np.linalg.eigh(np.cov(rho - mean, rowvar=False))
-    keep = lam > FLAT_RTOL * max(float(lam[-1]), 1e-300)
-    if not keep.any():
-        return mean, np.zeros((rho.shape[1], 0))
-    T = V[:, keep] * np.sqrt(lam[keep])
-    y = (rho - mean) @ (V[:, keep] / np.sqrt(lam[keep]))
-    k = T.shape[1]
-    center, shape = np.zeros(k), np.eye(k)
-    if method == "mvee" and len(y) > k + 1:
-        far = np.argsort(-np.einsum("ij,ij->i", y, y))[: max(MVEE_POINTS, 2 * (k + 1))]
-        u = khachiyan(y[far], max_iter=MVEE_ITER)
-        center = u @ y[far]
-        dev = y[far] - center
-        S = (dev * u[:, None]).T @ dev
-        lam2, V2 = np.linalg.eigh(0.5 * (S + S.T))
-        shape = V2 * np.sqrt(np.maximum(lam2, 1e-300) * k)
-    z = np.linalg.solve(shape, (y - center).T).T
-    radius = float(np.sqrt(np.einsum("ij,ij->i", z, z).max()))
-    return mean + T @ center, T @ shape * radius
-
-
 def hybrid_set(
     samples,
     *,
@@ -257,7 +211,7 @@ def hybrid_set(
     Args:
         samples: :class:`rbctrl.uncertainty.sampling.ErrorModelSamples` (the build samples).
         rank: r, principal directions in the box (2^r corners); None:
-            :data:`DEFAULT_BOX_RANK` (4 for n ≤ 6 joints, 3 beyond).
+            :data:`DEFAULT_BOX_RANK`.
         method: Residual ellipsoid, ``"covariance"`` or ``"mvee"``.
         margin: σ = 1 + margin when ``sigma`` is None.
         sigma: The scale σ ≥ 1 (e.g. from :func:`calibrate`).
@@ -309,14 +263,14 @@ def hybrid_set(
     kept = float((sv[: int(rank)] ** 2).sum() / (sv**2).sum())
     if residual == "block":
         phi_s = max(float(np.abs(samples.phi).max()), 1e-300)
-        F = _residual_block(z - t @ basis.T, idx, scale, n, phi_s)
+        F = residual_block(z - t @ basis.T, idx, scale, n, phi_s)
         d = len(idx)
         frame = HybridFrame(
             idx, mean, scale, basis, t0, half, np.zeros(d), np.zeros((d, 0)), s, F, phi_s
         )
         return _assemble(frame, n, "block", kept)
     Q = np.linalg.svd(np.eye(len(basis)) - basis @ basis.T)[0][:, : len(basis) - int(rank)]
-    c_y, L_y = _residual_ellipsoid(z @ Q, method)
+    c_y, L_y = residual_ellipsoid(z @ Q, method)
     c_rho, L_rho = Q @ c_y, Q @ L_y
     frame = HybridFrame(idx, mean, scale, basis, t0, half, c_rho, L_rho, s)
     return _assemble(frame, n, method, kept)

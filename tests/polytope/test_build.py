@@ -6,8 +6,12 @@ import numpy as np
 import pytest
 
 from rbctrl.errors import PolytopeError
+from rbctrl.model.catalogue import locate_robot
+from rbctrl.model.robot import Robot
 from rbctrl.polytope.build import _points, build_polytope
 from rbctrl.polytope.coverage import coverage, in_hull
+from rbctrl.uncertainty.sampling import sample_error_models
+from rbctrl.uncertainty.spec import load_spec
 
 
 def test_default_box_covers_fresh_samples(rr_samples):
@@ -50,3 +54,17 @@ def test_cap_and_unknown_method(rr_samples):
     auto = build_polytope(build, "auto", max_vertices=16)
     assert auto.method == "hybrid"
     assert auto.frame.contains(_points(build)).all()
+
+
+def test_auto_takes_the_hybrid_set_from_three_joints():
+    """On a 6-joint arm ``auto`` gives the hybrid set (box on 4 principal directions plus a
+    full-block residual), which holds every build sample, not a PCA box that holds few."""
+    ur5 = Robot.from_name("ur5")
+    spec = load_spec(ur5, locate_robot("ur5").uncertainty)
+    build = sample_error_models(ur5, spec, 40, 10, seed=5)
+    auto = build_polytope(build, "auto")
+    assert auto.method == "hybrid" and auto.block is not None
+    assert len(auto.centers) == 2**4
+    assert auto.frame.contains(_points(build)).all()
+    pca = build_polytope(build, "pca", max_vertices=16)
+    assert pca.frame.contains(_points(build)).mean() < 0.5

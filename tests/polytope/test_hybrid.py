@@ -7,7 +7,8 @@ import pytest
 
 from rbctrl.errors import PolytopeError
 from rbctrl.polytope.build import _points, build_polytope
-from rbctrl.polytope.hybrid import calibrate, hybrid_set, residual_matrices
+from rbctrl.polytope.hybrid import calibrate, hybrid_set
+from rbctrl.polytope.residual import residual_matrices
 
 
 @pytest.fixture(scope="module", params=["block", "ellipsoid"])

@@ -1,0 +1,71 @@
+"""The residual part of a hybrid set (:mod:`rbctrl.polytope.hybrid`): what a box on the
+leading principal directions leaves of the sampled models, bounded by a norm.
+
+Two descriptions, both eliminated in the LMI by the S-procedure (Petersen 1987; Xie &
+de Souza 1992, uncertainty in B and B₁):
+
+* a **full block**: the residual as a matrix δ = [δη, δφ/φ_s] (n×2n) lies in
+  {FΔ : ‖Δ‖₂ ≤ 1} (one scalar multiplier; the residual's effect is bounded by its largest
+  singular value), :func:`residual_block`;
+* an **ellipsoid** {c + Lξ : ‖ξ‖₂ ≤ 1} over the residual coordinates (covariance or
+  minimum-volume shape, Khachiyan 1996), :func:`residual_ellipsoid`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rbctrl.polytope.affine_box import expand_coordinates
+from rbctrl.polytope.ellipsoid import MVEE_ITER, MVEE_POINTS, khachiyan
+
+__all__ = ["BLOCK_RTOL", "FLAT_RTOL", "residual_block", "residual_ellipsoid", "residual_matrices"]
+
+#: Variance (relative to the largest) below which a residual direction is dropped.
+FLAT_RTOL = 1e-18
+#: Floor of the full block's second moment (relative to its largest eigenvalue).
+BLOCK_RTOL = 1e-9
+
+
+def residual_matrices(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
+    """Residuals ρ (rows, z-coordinates) as matrices [δη, δφ/φ_s], shape (P, n, 2n)."""
+    d = expand_coordinates(np.asarray(rho) * scale, idx, n)
+    nn = n * n
+    eta, phi = d[:, :nn].reshape(-1, n, n), d[:, nn:].reshape(-1, n, n) / phi_scale
+    return np.concatenate([eta, phi], axis=2)
+
+
+def residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
+    """F = ρ_max M^{1/2} (symmetric root), M the second moment E[δδᵀ] of the residual
+    matrices δ = [δη, δφ/φ_s], ρ_max the largest ‖M^{-1/2}δ‖₂: every row of ``rho`` then
+    has δ = FΔ with ‖Δ‖₂ ≤ 1."""
+    d = residual_matrices(rho, idx, scale, n, phi_scale)
+    lam, V = np.linalg.eigh(np.einsum("kij,klj->il", d, d) / max(len(d), 1))
+    lam = np.maximum(lam, BLOCK_RTOL * max(float(lam[-1]), 1e-300))
+    root = (V * np.sqrt(lam)) @ V.T
+    radius = float(np.linalg.norm(np.linalg.solve(root, d), ord=2, axis=(1, 2)).max())
+    return root * max(radius, 1e-300)
+
+
+def residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:
+    """Centre c_ρ and basis L_ρ (in the coordinates of ``rho``'s columns) of an ellipsoid
+    holding every row of ``rho`` (radius 1)."""
+    mean = rho.mean(axis=0)
+    lam, V = np.linalg.eigh(np.cov(rho - mean, rowvar=False))
+    keep = lam > FLAT_RTOL * max(float(lam[-1]), 1e-300)
+    if not keep.any():
+        return mean, np.zeros((rho.shape[1], 0))
+    T = V[:, keep] * np.sqrt(lam[keep])
+    y = (rho - mean) @ (V[:, keep] / np.sqrt(lam[keep]))
+    k = T.shape[1]
+    center, shape = np.zeros(k), np.eye(k)
+    if method == "mvee" and len(y) > k + 1:
+        far = np.argsort(-np.einsum("ij,ij->i", y, y))[: max(MVEE_POINTS, 2 * (k + 1))]
+        u = khachiyan(y[far], max_iter=MVEE_ITER)
+        center = u @ y[far]
+        dev = y[far] - center
+        S = (dev * u[:, None]).T @ dev
+        lam2, V2 = np.linalg.eigh(0.5 * (S + S.T))
+        shape = V2 * np.sqrt(np.maximum(lam2, 1e-300) * k)
+    z = np.linalg.solve(shape, (y - center).T).T
+    radius = float(np.sqrt(np.einsum("ij,ij->i", z, z).max()))
+    return mean + T @ center, T @ shape * radius
