@@ -17,9 +17,10 @@ default) ρ's matrix δ(ρ) = [δη, δφ/φ_s] in the full block {FΔ : ‖Δ�
 orthogonal decomposition is one admissible split, so its membership test is sufficient).
 The decomposition z = V_r t + ρ is unique: the *gauge* g(z) = max(maxⱼ |t_j − t_j^0|/h_j,
 ‖ξ(ρ)‖ or ‖F⁻¹δ(ρ)‖₂) is at most σ. With σ = 1 + margin every build sample is inside by
-construction; :func:`calibrate` rescales the box and the residual apart until an independent calibration batch lies inside at a stated share (issue 19:
-coverage calibrated, not hoped for; the share printed is then measured on further
-independent draws).
+construction; :func:`calibrate` rescales the box and the residual apart until an
+independent calibration batch lies inside at a stated share (issue 19: coverage
+calibrated, not hoped for; the share printed is then measured on further independent
+draws).
 
 For the LMI (:mod:`rbctrl.synthesis.norm_bounded`) every corner of the box is a centre
 with the residual around it (Petersen's lemma per corner, each with its own
