@@ -5,6 +5,7 @@ The file's schema and its loader are in :mod:`rbctrl.files.design_file`.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import warnings
 from dataclasses import dataclass
@@ -19,12 +20,12 @@ from rbctrl.certify.samples import SampleCheck, independent_models
 from rbctrl.control.baselines import baseline_gains
 from rbctrl.core.io import write_json
 from rbctrl.core.progress import Progress
-from rbctrl.errors import InvalidInputError
+from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.files.binding import portable_document, urdf_binding
 from rbctrl.files.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.model.robot import Robot
 from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
-from rbctrl.polytope.build import Polytope, build_polytope
+from rbctrl.polytope.build import AUTO_PCA_VERTICES, Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
 from rbctrl.polytope.hybrid import calibrate
 from rbctrl.synthesis.cutting_plane import synthesize_with_cuts
@@ -51,9 +52,10 @@ N_CERTIFY = 1000
 #: Cutting planes in quick mode: fewer re-solves, more cuts each (the certificates then say
 #: whether every build sample was reached).
 QUICK_CUTS = {"max_rounds": 3, "cuts_per_round": 6}
-#: Independent draws that calibrate the scale of a ``"hybrid"`` set (full, quick), and the
+#: Independent draws that calibrate the scale of a ``"hybrid"`` set (full, quick: the same,
+#: 5 000 left 2–3 draws outside and quick coverages of 99.81–99.89 % on 6 joints), and the
 #: share of them it must hold (its coverage is then measured on further draws).
-CALIBRATION_DRAWS = {"full": 20_000, "quick": 5_000}
+CALIBRATION_DRAWS = {"full": 20_000, "quick": 20_000}
 CALIBRATION_SHARE = 0.9995
 #: Wall-time cap of a ``"hybrid"`` synthesis [s] (2^r corner blocks, each with its scaling).
 HYBRID_TIME_LIMIT = 180.0
@@ -272,15 +274,25 @@ def run_design(
     with warnings.catch_warnings():
         if not verbose:
             warnings.simplefilter("ignore")
+        result = None
         if synthesis.paper:
             result = synthesize(poly.vertices, mode="paper", **kwargs)
         elif poly.method == "ellipsoid":  # norm-bounded set (issue 19.1)
             result = synthesize_norm_bounded(poly, **kwargs)
         elif poly.method == "hybrid":  # box corners, each with the residual (D-scaled)
-            result = synthesize_norm_bounded(
-                poly, multipliers="full", time_limit=HYBRID_TIME_LIMIT, **kwargs
-            )
-        else:
+            try:
+                result = synthesize_norm_bounded(
+                    poly, multipliers="full", time_limit=HYBRID_TIME_LIMIT, **kwargs
+                )
+            except (InfeasibleError, SolverError, InvalidInputError) as exc:
+                if synthesis.polytope != "auto":
+                    raise
+                # auto: the PCA box with cutting planes (its guarantee is then sampled).
+                poly = build_polytope(unc.samples, "pca", max_vertices=AUTO_PCA_VERTICES)
+                why = f"; the hybrid set was tried first: {type(exc).__name__}"
+                poly = dataclasses.replace(poly, description=poly.description + why)
+                cov = coverage(poly, unc.fresh)
+        if result is None:
             # Cutting planes: build samples outside the polytope that violate the LMI
             # become vertices (none for a box, which contains every sample).
             # A round adds at most one sample per state (the samples are state-major).
