@@ -233,3 +233,19 @@ def test_hybrid_design_is_calibrated_and_reads_back(rr_unc, tmp_path):
     assert len(design.result.epsilon) == len(design.polytope.centers)
     loaded = load_design(out)
     np.testing.assert_allclose(loaded.gains["hinf"], design.result.K)
+
+
+@pytest.mark.slow
+def test_auto_falls_back_to_the_pca_box_for_a_gain_bound():
+    """On a 6-joint arm ``auto`` designs over the calibrated hybrid set (a set certificate
+    over ≥ 99 % of the quick coverage draws); with a gain bound, which that set's LMI does
+    not take, it falls back to the 16-vertex PCA box with cutting planes, names the hybrid
+    attempt in the set's description, and keeps ‖K‖₂ within the bound."""
+    unc = run_uncertainty("ur5", sampling=SamplingOptions(100, 20, seed=0))
+    hybrid = run_design(unc.robot, unc=unc, synthesis=SynthesisOptions(quick=True))
+    assert hybrid.polytope.method == "hybrid" and hybrid.checks.guarantee == "polytope"
+    options = SynthesisOptions(quick=True, k_bound=2000.0)
+    bounded = run_design(unc.robot, unc=unc, synthesis=options)
+    assert bounded.polytope.method == "pca" and len(bounded.polytope.vertices) == 16
+    assert "hybrid set was tried first: InvalidInputError" in bounded.polytope.description
+    assert np.linalg.norm(bounded.result.K, 2) <= 2000.0 * (1 + 1e-6)
