@@ -1,14 +1,16 @@
 """Issue 19's first "Done when": the set of a full design against the worst plant found.
 
 Usage: python benchmarks/certset.py [--arms ur5,panda,xarm7] [--polytope auto]
-[--baseline] [--quick] [--json FILE]
+[--baseline] [--quick] [--corpus NAME,...] [--json FILE]
 
 For each arm one full design (``rbctrl.pipeline.design.run_design``) with the named set;
 printed per arm: the set, its coverage on independent fresh draws with the 95 %
 Clopper–Pearson interval, γ, the worst fresh-plant norm (independent parameter draws, each
 at its worst state), the worst-case search's norm, γ over the larger of the two, and the
 design's wall and CPU time. ``--baseline`` also runs the 16-vertex PCA box with cutting
-planes (the default before issue 19's set; the side-by-side design time).
+planes (the default before issue 19's set; the side-by-side design time). ``--corpus``
+adds quick designs of tests/corpus entries (loaded with the options their manifest states).
+Quick designs use the quick demo's 200 × 50 samples.
 The bar: coverage ≥ 99.9 % and γ/worst ≤ 1.5.
 """
 
@@ -21,20 +23,41 @@ import os
 import time
 from pathlib import Path
 
+import tomllib
+
+from rbctrl.model.robot import Robot
 from rbctrl.pipeline.design import run_design
 from rbctrl.pipeline.uncertainty import run_uncertainty
 from rbctrl.polytope.build import AUTO_PCA_VERTICES, build_polytope
 from rbctrl.polytope.coverage import coverage
 from rbctrl.synthesis.options import SynthesisOptions
+from rbctrl.uncertainty.options import DEFAULT_SAMPLING, QUICK_SAMPLING
 
 BAR_COVERAGE, BAR_RATIO = 0.999, 1.5
 
 
-def measure(arm: str, polytope: str, quick: bool) -> dict:
+CORPUS = Path(__file__).resolve().parents[1] / "tests" / "corpus"
+
+
+def corpus_robot(name: str) -> Robot:
+    """The manifest entry ``name`` of tests/corpus, loaded with the options it states."""
+    entries = tomllib.loads((CORPUS / "MANIFEST.toml").read_text())["entry"]
+    e = next(x for x in entries if x["name"] == name)
+    return Robot.from_urdf(
+        CORPUS / e["urdf"],
+        package_dirs=[CORPUS / d for d in e.get("package_dirs", [])] or None,
+        locked_joints=e.get("lock") or None,
+        tip=e.get("tip"),
+        xacro_args=e.get("xacro_args") or None,
+        name=name,
+    )
+
+
+def measure(arm: str | Robot, polytope: str, quick: bool) -> dict:
     """One design of ``arm`` over ``polytope``: the row of the module docstring."""
     load = os.getloadavg()[0]
     t0, c0 = time.perf_counter(), time.process_time()
-    unc = run_uncertainty(arm)
+    unc = run_uncertainty(arm, sampling=QUICK_SAMPLING if quick else DEFAULT_SAMPLING)
     if polytope == "pca":  # the 16-vertex PCA box that "auto" gave before the hybrid set
         pca = build_polytope(unc.samples, "pca", max_vertices=AUTO_PCA_VERTICES)
         unc = dataclasses.replace(
@@ -47,7 +70,7 @@ def measure(arm: str, polytope: str, quick: bool) -> dict:
     p, res, w = run.checks.polytope, run.result, run.checks.worst
     worst = max(run.check.worst_norm, w.norm)
     return {
-        "arm": arm,
+        "arm": arm if isinstance(arm, str) else arm.name,
         "polytope": polytope,
         "set": run.polytope.description,
         "coverage": p.coverage,
@@ -88,13 +111,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--baseline", action="store_true", help="also the PCA box design")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", type=Path)
+    parser.add_argument(
+        "--corpus", default="", help="also quick designs of these tests/corpus entries (a,b,...)"
+    )
     args = parser.parse_args(argv)
     rows = []
-    for arm in args.arms.split(","):
-        kinds = [args.polytope] + (["pca"] if args.baseline else [])
+    jobs = [(arm, args.quick, False) for arm in args.arms.split(",") if arm]
+    jobs += [(name, True, True) for name in args.corpus.split(",") if name]
+    for arm, quick, in_corpus in jobs:
+        kinds = [args.polytope] + (["pca"] if args.baseline and not in_corpus else [])
         for kind in kinds:
             try:
-                rows.append(measure(arm, kind, args.quick))
+                rows.append(measure(corpus_robot(arm) if in_corpus else arm, kind, quick))
                 print(line(rows[-1]), flush=True)
             except Exception as exc:  # a failed design is a result too
                 rows.append({"arm": arm, "polytope": kind, "error": f"{type(exc).__name__}: {exc}"})
