@@ -26,24 +26,33 @@ if TYPE_CHECKING:
     from rbctrl.polytope.ellipsoid import khachiyan as khachiyan
     from rbctrl.polytope.hybrid import BOX_PART as BOX_PART
     from rbctrl.polytope.hybrid import DEFAULT_BOX_RANK as DEFAULT_BOX_RANK
+    from rbctrl.polytope.hybrid import RESIDUALS as RESIDUALS
     from rbctrl.polytope.hybrid import HybridFrame as HybridFrame
     from rbctrl.polytope.hybrid import HybridSet as HybridSet
     from rbctrl.polytope.hybrid import calibrate as calibrate
     from rbctrl.polytope.hybrid import hybrid_set as hybrid_set
     from rbctrl.polytope.physical_box import physical_frame as physical_frame
+    from rbctrl.polytope.residual import BLOCK_RTOL as BLOCK_RTOL
+    from rbctrl.polytope.residual import FLAT_RTOL as FLAT_RTOL
+    from rbctrl.polytope.residual import residual_block as residual_block
+    from rbctrl.polytope.residual import residual_ellipsoid as residual_ellipsoid
+    from rbctrl.polytope.residual import residual_matrices as residual_matrices
 
 __all__ = [
     "AffineBox",
+    "BLOCK_RTOL",
     "BOX_PART",
     "DEFAULT_BOX_RANK",
     "DEFAULT_MAX_VERTICES",
     "ELLIPSOID_METHODS",
     "EllipsoidFrame",
     "EllipsoidSet",
+    "FLAT_RTOL",
     "HybridFrame",
     "HybridSet",
     "POLYTOPE_METHODS",
     "Polytope",
+    "RESIDUALS",
     "Vertex",
     "build_polytope",
     "calibrate",
@@ -55,22 +64,28 @@ __all__ = [
     "independent_coordinates",
     "khachiyan",
     "physical_frame",
+    "residual_block",
+    "residual_ellipsoid",
+    "residual_matrices",
 ]
 
 __getattr__, __dir__ = lazy_exports(
     __name__,
     {
         "AffineBox": "affine_box",
+        "BLOCK_RTOL": "residual",
         "BOX_PART": "hybrid",
         "DEFAULT_BOX_RANK": "hybrid",
         "DEFAULT_MAX_VERTICES": "build",
         "ELLIPSOID_METHODS": "ellipsoid",
         "EllipsoidFrame": "ellipsoid",
         "EllipsoidSet": "ellipsoid",
+        "FLAT_RTOL": "residual",
         "HybridFrame": "hybrid",
         "HybridSet": "hybrid",
         "POLYTOPE_METHODS": "build",
         "Polytope": "build",
+        "RESIDUALS": "hybrid",
         "Vertex": "build",
         "build_polytope": "build",
         "calibrate": "hybrid",
@@ -82,6 +97,9 @@ __getattr__, __dir__ = lazy_exports(
         "independent_coordinates": "affine_box",
         "khachiyan": "ellipsoid",
         "physical_frame": "physical_box",
+        "residual_block": "residual",
+        "residual_ellipsoid": "residual",
+        "residual_matrices": "residual",
     },
     (
         "affine_box",
@@ -90,6 +108,7 @@ __getattr__, __dir__ = lazy_exports(
         "ellipsoid",
         "hybrid",
         "physical_box",
+        "residual",
         "vertex",
     ),
 )

@@ -9,18 +9,21 @@ independent entries c of p = [vec η; vec φ] (all of η, φ's upper triangle),
     |t_j − t_j^0| \\le σ h_j,\\ \\|ξ\\|_2 \\le σ\\},
 
 with V_r the r leading principal directions of the build samples (Jolliffe 2002), t their
-coordinates in a box of centre t⁰ and half-widths h, and the residual z − V_rV_rᵀz (on the
-orthogonal complement) in the ellipsoid {c_ρ + L_ρξ} of
-:func:`rbctrl.polytope.ellipsoid.ellipsoid_set`'s covariance or Khachiyan method. The
-decomposition z = V_r t + ρ is unique, so membership is exact: the *gauge*
-g(z) = max(maxⱼ |t_j − t_j^0|/h_j, ‖ξ(ρ)‖) is at most σ. With σ = 1 + margin every build
-sample is inside by construction; :func:`calibrate` rescales the box and the residual
-apart until an independent calibration batch lies inside at a stated share (issue 19:
-coverage calibrated, not hoped for; the share printed is then measured on further
-independent draws).
+coordinates in a box of centre t⁰ and half-widths h, and the residual ρ = z − V_rV_rᵀz (on
+the orthogonal complement) in the ellipsoid {c_ρ + L_ρξ} of
+:func:`rbctrl.polytope.ellipsoid.ellipsoid_set`'s covariance or Khachiyan method, or (the
+default) ρ's matrix δ(ρ) = [δη, δφ/φ_s] in the full block {FΔ : ‖Δ‖₂ ≤ σ}
+(:mod:`rbctrl.polytope.residual`; the set is then {box models} + {FΔ}, in which the
+orthogonal decomposition is one admissible split, so its membership test is sufficient).
+The decomposition z = V_r t + ρ is unique: the *gauge* g(z) = max(maxⱼ |t_j − t_j^0|/h_j,
+‖ξ(ρ)‖ or ‖F⁻¹δ(ρ)‖₂) is at most σ. With σ = 1 + margin every build sample is inside by
+construction; :func:`calibrate` rescales the box and the residual apart until an
+independent calibration batch lies inside at a stated share (issue 19: coverage
+calibrated, not hoped for; the share printed is then measured on further independent
+draws).
 
 For the LMI (:mod:`rbctrl.synthesis.norm_bounded`) every corner of the box is a centre
-with the residual ellipsoid around it (Petersen's lemma per corner, each with its own
+with the residual around it (Petersen's lemma per corner, each with its own
 multiplier). The set is the hull of those corner ellipsoids, and the condition at the
 corners implies it everywhere: the Schur-form block is affine in the centre and the
 multipliers jointly, so the convex combination of the corner blocks is the block at the
@@ -35,7 +38,8 @@ import numpy as np
 
 from rbctrl.errors import PolytopeError
 from rbctrl.polytope.affine_box import expand_coordinates, independent_coordinates
-from rbctrl.polytope.ellipsoid import ELLIPSOID_METHODS, MVEE_ITER, MVEE_POINTS, khachiyan
+from rbctrl.polytope.ellipsoid import ELLIPSOID_METHODS
+from rbctrl.polytope.residual import residual_block, residual_ellipsoid, residual_matrices
 from rbctrl.polytope.vertex import Vertex, error_model
 
 __all__ = [
@@ -43,21 +47,23 @@ __all__ = [
     "DEFAULT_BOX_RANK",
     "HybridFrame",
     "HybridSet",
+    "RESIDUALS",
     "calibrate",
     "hybrid_set",
 ]
 
-#: Principal directions in the box (2^r corners, each a block of the LMI): 4 up to six joints,
-#: 3 from seven (16 blocks of 7 joints double the synthesis time for a few % of γ).
-DEFAULT_BOX_RANK = {6: 4, 7: 3}
+#: Principal directions in the box (2^r corners, each a block of the LMI): 4 (with the
+#: full-block residual 16 blocks of 7 joints take about 9 s CPU; measured with seed 0,
+#: γ / worst fresh plant: Panda 1.507 with 3 and 1.502 with 4, xArm7 1.430 and 1.377).
+DEFAULT_BOX_RANK = {6: 4, 7: 4}
 #: Share of the outside budget 1 − share that :func:`calibrate` gives the box (the residual
 #: ellipsoid then takes the rest; a small box part keeps the residual, where the S-procedure
 #: is conservative, small).
 BOX_PART = 0.1
 #: Residual axes (longest first, this many per joint) whose ends join the check models.
 CHECK_AXES = 2
-#: Variance (relative to the largest) below which a residual direction is dropped.
-FLAT_RTOL = 1e-18
+#: Residual descriptions of :func:`hybrid_set`.
+RESIDUALS = ("block", "ellipsoid")
 
 
 @dataclass(frozen=True)
@@ -80,16 +86,34 @@ class HybridFrame:
     res_center: np.ndarray
     res_basis: np.ndarray
     sigma: float
+    block: np.ndarray | None = None
+    phi_scale: float = 1.0
+
+    @property
+    def n(self) -> int:
+        """Joints: len(idx) = n² + n(n + 1)/2."""
+        return int(round((np.sqrt(1 + 24 * len(self.idx)) - 1) / 6))
+
+    def residual_gauge(self, rho: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Gauge of residuals ρ (rows, z-coordinates) and their distance off the set's
+        subspace: ‖ξ‖ of the ellipsoid, or ‖F⁻¹[δη, δφ/φ_s]‖₂ of the full block (which
+        holds every residual direction: distance 0)."""
+        if self.block is None:
+            xi, *_ = np.linalg.lstsq(self.res_basis, rho.T, rcond=None)
+            off = np.linalg.norm(rho - (self.res_basis @ xi).T, axis=1)
+            return np.linalg.norm(xi, axis=0), off
+        d = residual_matrices(rho, self.idx, self.scale, self.n, self.phi_scale)
+        g = np.linalg.norm(np.linalg.solve(self.block, d), ord=2, axis=(1, 2))
+        return g, np.zeros(len(rho))
 
     def gauge(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """g(z) of points p (shape (P, 2n²)) and their distance off the set's subspace."""
         z = (np.asarray(points, dtype=float)[:, self.idx] - self.mean) / self.scale
         t = z @ self.basis
         rho = z - t @ self.basis.T - self.res_center
-        xi, *_ = np.linalg.lstsq(self.res_basis, rho.T, rcond=None)
-        off = np.linalg.norm(rho - (self.res_basis @ xi).T, axis=1)
+        g, off = self.residual_gauge(rho)
         box = np.max(np.abs(t - self.t0) / self.half, axis=1)
-        return np.maximum(box, np.linalg.norm(xi, axis=0)), off
+        return np.maximum(box, g), off
 
     def contains(self, points: np.ndarray, *, rtol: float = 1e-9) -> np.ndarray:
         """Membership: g ≤ σ(1 + rtol) and on the subspace to rtol·(1 + ‖z‖ scale)."""
@@ -136,18 +160,31 @@ class HybridSet:
         """k, the dimension of the residual ξ."""
         return int(self.directions.shape[0])
 
+    @property
+    def block(self) -> tuple[np.ndarray, float] | None:
+        """(σF, φ_s) of a full-block residual: [δη, δφ] = σFΔ·diag(I, φ_s I), ‖Δ‖₂ ≤ 1;
+        None for an ellipsoid."""
+        f = self.frame
+        return None if f.block is None else (f.sigma * f.block, f.phi_scale)
+
     def points(self) -> np.ndarray:
         """The check models as points p = [vec η; vec φ]."""
         return np.array([np.concatenate([v.eta.ravel(), v.phi.ravel()]) for v in self.vertices])
 
     def model(self, u: np.ndarray, xi: np.ndarray) -> Vertex:
-        """The model at box coordinates u ∈ [−1, 1]^r (relative) and residual ξ (‖ξ‖ ≤ 1)."""
+        """The model at box coordinates u ∈ [−1, 1]^r (relative) and residual ξ (‖ξ‖ ≤ 1;
+        for a full block, Δ of shape (n, 2n), ‖Δ‖₂ ≤ 1)."""
         f = self.frame
         z = f.basis @ (f.t0 + f.sigma * np.asarray(u) * f.half) + f.res_center
-        z = z + f.sigma * f.res_basis @ np.asarray(xi, dtype=float)
         n = self.n
+        if f.block is None:
+            z = z + f.sigma * f.res_basis @ np.asarray(xi, dtype=float)
         p = expand_coordinates((f.mean + f.scale * z)[None], f.idx, n)[0]
-        return error_model(p[: n * n].reshape(n, n), p[n * n :].reshape(n, n))
+        eta, phi = p[: n * n].reshape(n, n), p[n * n :].reshape(n, n)
+        if f.block is not None:
+            d = f.sigma * f.block @ np.asarray(xi, dtype=float)
+            eta, phi = eta + d[:, :n], phi + f.phi_scale * d[:, n:]
+        return error_model(eta, phi)
 
     def to_dict(self) -> dict:
         """JSON-ready corners, residual directions and σ."""
@@ -160,31 +197,6 @@ class HybridSet:
         }
 
 
-def _residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:
-    """Centre c_ρ and basis L_ρ (in the coordinates of ``rho``'s columns) of an ellipsoid
-    holding every row of ``rho`` (radius 1)."""
-    mean = rho.mean(axis=0)
-    lam, V = np.linalg.eigh(np.cov(rho - mean, rowvar=False))
-    keep = lam > FLAT_RTOL * max(float(lam[-1]), 1e-300)
-    if not keep.any():
-        return mean, np.zeros((rho.shape[1], 0))
-    T = V[:, keep] * np.sqrt(lam[keep])
-    y = (rho - mean) @ (V[:, keep] / np.sqrt(lam[keep]))
-    k = T.shape[1]
-    center, shape = np.zeros(k), np.eye(k)
-    if method == "mvee" and len(y) > k + 1:
-        far = np.argsort(-np.einsum("ij,ij->i", y, y))[: max(MVEE_POINTS, 2 * (k + 1))]
-        u = khachiyan(y[far], max_iter=MVEE_ITER)
-        center = u @ y[far]
-        dev = y[far] - center
-        S = (dev * u[:, None]).T @ dev
-        lam2, V2 = np.linalg.eigh(0.5 * (S + S.T))
-        shape = V2 * np.sqrt(np.maximum(lam2, 1e-300) * k)
-    z = np.linalg.solve(shape, (y - center).T).T
-    radius = float(np.sqrt(np.einsum("ij,ij->i", z, z).max()))
-    return mean + T @ center, T @ shape * radius
-
-
 def hybrid_set(
     samples,
     *,
@@ -193,23 +205,32 @@ def hybrid_set(
     margin: float = 0.01,
     sigma: float | None = None,
     scaling: str = "lmi",
+    residual: str = "block",
 ) -> HybridSet:
     """The box-plus-residual set holding every build sample, scaled by σ.
 
     Args:
         samples: :class:`rbctrl.uncertainty.sampling.ErrorModelSamples` (the build samples).
         rank: r, principal directions in the box (2^r corners); None:
-            :data:`DEFAULT_BOX_RANK` (4 for n ≤ 6 joints, 3 beyond).
+            :data:`DEFAULT_BOX_RANK`.
         method: Residual ellipsoid, ``"covariance"`` or ``"mvee"``.
         margin: σ = 1 + margin when ``sigma`` is None.
         sigma: The scale σ ≥ 1 (e.g. from :func:`calibrate`).
         scaling: s of z = (c − m)/s: ``"lmi"`` (1 on η, max|φ| on φ: the units in which
             the LMI sees B and B₁, so the box takes the directions that move the H∞ norm
             most) or ``"standard"`` (each coordinate's standard deviation).
+        residual: ``"block"`` (default): the residual matrices δ = [δη, δφ/φ_s] (φ_s the
+            largest |φ|) in {FΔ : ‖Δ‖₂ ≤ σ}, Δ a full n×2n block, F from their second
+            moment (one scalar multiplier eliminates it, Petersen 1987; it bounds the
+            residual's effect by its largest singular value, where an ellipsoid over the
+            2n² − r residual coordinates bounds it by the sum over its axes), or
+            ``"ellipsoid"`` (``method``'s ellipsoid over the residual coordinates).
 
     Raises:
-        PolytopeError: Bad rank, method, margin or σ, or samples that do not vary.
+        PolytopeError: Bad rank, method, margin, σ or residual, or samples that do not vary.
     """
+    if residual not in RESIDUALS:
+        raise PolytopeError(f"unknown residual {residual!r} (block or ellipsoid)", value=residual)
     if method not in ELLIPSOID_METHODS:
         raise PolytopeError(f"unknown residual method {method!r}", value=method)
     if not margin >= 0 or (sigma is not None and not sigma >= 1.0):
@@ -239,12 +260,20 @@ def hybrid_set(
     lo, hi = t.min(0), t.max(0)
     t0, half = 0.5 * (lo + hi), np.maximum(0.5 * (hi - lo), 1e-300)
     # The residual in an orthonormal basis Q of the complement of V_r (exactly ⟂ V_r).
-    Q = np.linalg.svd(np.eye(len(basis)) - basis @ basis.T)[0][:, : len(basis) - int(rank)]
-    c_y, L_y = _residual_ellipsoid(z @ Q, method)
-    c_rho, L_rho = Q @ c_y, Q @ L_y
     s = float(1.0 + margin if sigma is None else sigma)
-    frame = HybridFrame(idx, mean, scale, basis, t0, half, c_rho, L_rho, s)
     kept = float((sv[: int(rank)] ** 2).sum() / (sv**2).sum())
+    if residual == "block":
+        phi_s = max(float(np.abs(samples.phi).max()), 1e-300)
+        F = residual_block(z - t @ basis.T, idx, scale, n, phi_s)
+        d = len(idx)
+        frame = HybridFrame(
+            idx, mean, scale, basis, t0, half, np.zeros(d), np.zeros((d, 0)), s, F, phi_s
+        )
+        return _assemble(frame, n, "block", kept)
+    Q = np.linalg.svd(np.eye(len(basis)) - basis @ basis.T)[0][:, : len(basis) - int(rank)]
+    c_y, L_y = residual_ellipsoid(z @ Q, method)
+    c_rho, L_rho = Q @ c_y, Q @ L_y
+    frame = HybridFrame(idx, mean, scale, basis, t0, half, c_rho, L_rho, s)
     return _assemble(frame, n, method, kept)
 
 
@@ -260,6 +289,17 @@ def _assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet
     dirs_c = expand_coordinates((f.sigma * f.scale[:, None] * f.res_basis).T, f.idx, n)
     dirs = dirs_c.reshape(-1, 2, n, n)  # rows [vec η_k; vec φ_k]
     checks = list(centers)
+    if f.block is not None:  # Δ = ±[I, 0] and ±[0, I]: δη = ±σF, δφ = ±σφ_sF (F symmetric)
+        for sgn in (1.0, -1.0):
+            d = sgn * f.sigma * f.block
+            checks.append(error_model(center.eta + d, center.phi))
+            checks.append(error_model(center.eta, center.phi + f.phi_scale * d))
+        desc = (
+            f"box in {r} principal directions ({100 * kept:.1f} % of the variance) plus a "
+            f"full-block residual [d_eta, d_phi/{f.phi_scale:.3g}] = F Delta, "
+            f"||Delta||_2 <= 1, scale {f.sigma:.4g}"
+        )
+        return HybridSet("hybrid", tuple(checks), desc, frame, centers, center, dirs, method, kept)
     longest = np.argsort(-np.linalg.norm(f.res_basis, axis=0))[: CHECK_AXES * n]
     for d in dirs[np.sort(longest)]:
         for sgn in (1.0, -1.0):
@@ -291,12 +331,10 @@ def calibrate(
     f = uset.frame
     z = (np.asarray(points, dtype=float)[:, f.idx] - f.mean) / f.scale
     t = z @ f.basis
-    rho = z - t @ f.basis.T - f.res_center
-    xi, *_ = np.linalg.lstsq(f.res_basis, rho.T, rcond=None)
-    off = np.linalg.norm(rho - (f.res_basis @ xi).T, axis=1)
+    g_res, off = f.residual_gauge(z - t @ f.basis.T - f.res_center)
     ok = off <= 1e-9 * (1.0 + len(f.half) + f.res_basis.shape[1])
     gb = np.where(ok, np.max(np.abs(t - f.t0) / f.half, axis=1) / f.sigma, np.inf)
-    gr = np.where(ok, np.linalg.norm(xi, axis=0) / f.sigma, np.inf)
+    gr = np.where(ok, g_res / f.sigma, np.inf)
     P = len(gb)
     need = int(np.ceil(share * P))
     if not 0.0 < box_part < 1.0:
@@ -312,6 +350,7 @@ def calibrate(
             **f.__dict__,
             "half": f.half * sb * (1.0 + 1e-9),
             "res_basis": f.res_basis * sr * (1.0 + 1e-9),
+            "block": None if f.block is None else f.block * sr * (1.0 + 1e-9),
         }
     )
     out = _assemble(frame, uset.n, uset.residual_method, uset.explained)

@@ -221,7 +221,8 @@ def test_the_paper_region_may_lack_a_disk():
 def test_hybrid_design_is_calibrated_and_reads_back(rr_unc, tmp_path):
     """``polytope="hybrid"``: the set is calibrated on independent draws, its coverage of
     10 000 further independent draws (quick) is ≥ 99 % with an interval around it, every
-    check model is within γ, and design.json is accepted by the loader with the same K."""
+    check model is within γ, its full-block residual has one scalar multiplier per box
+    corner, and design.json is accepted by the loader with the same K."""
     out = tmp_path / "hybrid.json"
     options = SynthesisOptions(polytope="hybrid", quick=True)
     design = run_design(rr_unc.robot, unc=rr_unc, synthesis=options, out=out)
@@ -230,6 +231,23 @@ def test_hybrid_design_is_calibrated_and_reads_back(rr_unc, tmp_path):
     assert p.n_samples == 10_000 and p.coverage >= 0.99
     assert p.coverage_low <= p.coverage <= p.coverage_high
     assert max(design.result.hinf_norms) <= design.result.gamma * (1 + 1e-4)
-    assert design.result.multipliers == "full"
+    assert "full-block" in design.polytope.description and design.result.multipliers == 1
+    assert len(design.result.epsilon) == len(design.polytope.centers)
     loaded = load_design(out)
     np.testing.assert_allclose(loaded.gains["hinf"], design.result.K)
+
+
+@pytest.mark.slow
+def test_auto_falls_back_to_the_pca_box_for_a_gain_bound():
+    """On a 6-joint arm ``auto`` designs over the calibrated hybrid set (a set certificate
+    over ≥ 99 % of the quick coverage draws); with a gain bound, which that set's LMI does
+    not take, it falls back to the 16-vertex PCA box with cutting planes, names the hybrid
+    attempt in the set's description, and keeps ‖K‖₂ within the bound."""
+    unc = run_uncertainty("ur5", sampling=SamplingOptions(100, 20, seed=0))
+    hybrid = run_design(unc.robot, unc=unc, synthesis=SynthesisOptions(quick=True))
+    assert hybrid.polytope.method == "hybrid" and hybrid.checks.guarantee == "polytope"
+    options = SynthesisOptions(quick=True, k_bound=2000.0)
+    bounded = run_design(unc.robot, unc=unc, synthesis=options)
+    assert bounded.polytope.method == "pca" and len(bounded.polytope.vertices) == 16
+    assert "hybrid set was tried first: InvalidInputError" in bounded.polytope.description
+    assert np.linalg.norm(bounded.result.K, 2) <= 2000.0 * (1 + 1e-6)
