@@ -23,7 +23,7 @@ from rbctrl.certify.checks import (
     run_checks,
 )
 from rbctrl.certify.lambda_bound import LambdaBound, error_sentence, lambda_bound
-from rbctrl.certify.samples import SampleCheck, independent_models
+from rbctrl.certify.samples import SampleCheck
 from rbctrl.control.baselines import baseline_gains
 from rbctrl.core.io import write_json
 from rbctrl.core.progress import Progress
@@ -42,7 +42,7 @@ from rbctrl.synthesis.lmi import SynthesisResult, synthesize
 from rbctrl.synthesis.norm_bounded import synthesize_norm_bounded
 from rbctrl.synthesis.options import DEFAULT_SYNTHESIS, SynthesisOptions
 from rbctrl.uncertainty.options import DEFAULT_SAMPLING, SamplingOptions
-from rbctrl.uncertainty.sampling import sample_error_models
+from rbctrl.uncertainty.paired import paired_error_models
 from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = [
@@ -76,10 +76,9 @@ def calibration_points(
     robot: Robot, spec: UncertaintySpec, *, seed: int = 0, count: int = 20_000
 ) -> np.ndarray:
     """``count`` independent (parameter draw, state) pairs as points p = [vec η; vec φ]
-    (:func:`rbctrl.certify.samples.independent_models`, seed apart from every other draw)."""
-    eta, phi = independent_models(
-        sample_error_models, robot, spec, int(count), int(seed) + _CALIBRATION_SEED
-    )
+    (those of :func:`rbctrl.certify.samples.independent_models`, seed apart from every other
+    draw, computed pair by pair by :func:`rbctrl.uncertainty.paired.paired_error_models`)."""
+    eta, phi = paired_error_models(robot, spec, int(count), int(seed) + _CALIBRATION_SEED)
     return np.concatenate([eta.reshape(len(eta), -1), phi.reshape(len(phi), -1)], axis=1)
 
 
