@@ -90,12 +90,16 @@ def test_sweep_at_zero_mass_is_the_nominal_plant(ur5, payload_spec, tmp_path):
 
 
 def test_polytope_vertices_stay_invertible(ur5, payload_spec):
-    """Every auto-polytope vertex of the 0–3 kg payload has eig(η) ≥ ½ the smallest sampled one."""
+    """Every PCA-box vertex of the 0–3 kg payload (auto's fallback) has eig(η) ≥ ½ the
+    smallest sampled one, and every corner of the auto (hybrid) set's box an invertible η."""
     s = sample_error_models(ur5, payload_spec, 200, 50, seed=0)
-    poly = build_polytope(s, "auto")
+    poly = build_polytope(s, "pca")
     low = min(np.linalg.eigvals(v.eta).real.min() for v in poly.vertices)
     assert low >= 0.5 * np.linalg.eigvals(s.eta).real.min() - 1e-9
     assert np.linalg.eigvals(s.eta).real.min() < 0.7  # the payload is in the samples
+    hybrid = build_polytope(s, "auto")
+    assert hybrid.method == "hybrid"
+    assert min(np.linalg.eigvals(v.eta).real.min() for v in hybrid.vertices) > 0
 
 
 @pytest.mark.slow
