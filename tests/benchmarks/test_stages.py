@@ -44,11 +44,11 @@ def test_stage_table_has_a_column_per_job_and_a_dash_for_a_missing_stage():
 
 @pytest.mark.slow
 def test_a_quick_design_is_split_into_its_stages():
-    """A quick RR design in a fresh process reports its sampling, LMI and fresh-plant stages,
-    and no stage takes more wall time than the whole command."""
+    """A quick RR design in a fresh process reports its sampling, LMI, fresh-plant and
+    forked-checks stages, and no stage takes more wall time than the whole command."""
     data = stages.run_job("design_rr", ["design", "rr_planar", "--quick", "--out", "OUT/d.json"])
     names = set(data["stages"])
-    assert {"sampling", "LMI", "fresh plants", "worst case", "other"} <= names
+    assert {"sampling", "LMI", "fresh plants", "forked checks (wait)", "other"} <= names
     assert all(
         0 <= v["wall_s"] <= data["wall_s"] for k, v in data["stages"].items() if k != "other"
     )
