@@ -479,7 +479,68 @@ def cli_startup_rows(repeat: int = 7) -> list[dict]:
     ]
 
 
-GROUPS = ("cli", "sampling", "sim", "lmi", "campaign", "design", "imports", "commands", "stages")
+#: Row groups; "certset" and "lambda" (issue 19's bars: full designs of three arms, and
+#: simulated holds) take minutes and run only when named.
+GROUPS = (
+    "cli", "sampling", "sim", "lmi", "campaign", "design", "imports", "commands", "stages",
+    "certset", "lambda",
+)  # fmt: skip
+DEFAULT_GROUPS = GROUPS[:-2]
+
+
+def certset_rows(quick: bool) -> list[dict]:
+    """Issue 19's first bar per arm (``benchmarks/certset.py``): the default set's γ against
+    the worst plant found (fresh plants and the worst-case search), its measured coverage in
+    the unit, and the design's wall time against the 16-vertex PCA box's, side by side."""
+    from certset import measure as certset_measure
+
+    rows = []
+    for arm in ("ur5",) if quick else ("ur5", "panda", "xarm7"):
+        new = certset_measure(arm, "auto", quick)
+        old = certset_measure(arm, "pca", quick)
+        worst = max(new["fresh_worst"], new["search_worst"])
+        lo, hi = new["coverage_ci"]
+        rows.append(
+            {
+                "name": f"certset_{arm}_gamma_vs_worst_plant",
+                "value": new["gamma"],
+                "unit": f"γ ({new['guarantee']} certificate; the set holds "
+                f"{100 * new['coverage']:.3f} % of {new['coverage_draws']} independent draws, "
+                f"95 % CI {100 * lo:.3f}–{100 * hi:.3f} %) (baseline: worst plant found)",
+                "baseline": worst,
+                "ratio": new["gamma"] / worst,
+                "meets_bar": new["meets_bar"],
+            }
+        )
+        rows.append(
+            {
+                "name": f"certset_{arm}_design_auto_vs_pca_box",
+                "value": new["design_s"],
+                "unit": "s wall, in-process design (baseline: the 16-vertex PCA box with cuts)",
+                "baseline": old["design_s"],
+                "ratio": new["design_s"] / old["design_s"],
+            }
+        )
+    return rows
+
+
+def lambda_rows(quick: bool) -> list[dict]:
+    """Issue 19's λ bar (``benchmarks/lambda_bound.py``): the UR5 0–3 kg payload design's
+    steady λ bound against the largest steady error of its simulated holds."""
+    from lambda_bound import measure as lambda_measure
+
+    r = lambda_measure(masses=(1.5, 3.0) if quick else (0.75, 1.5, 2.25, 3.0))
+    return [
+        {
+            "name": "lambda_ur5_payload_bound_vs_largest_hold",
+            "value": r["bound_max_rad"],
+            "unit": f"rad, steady lambda bound (baseline: largest steady error of {r['runs']} "
+            f"simulated holds; every error within its joint's bound: {r['holds']})",
+            "baseline": r["largest_error_rad"],
+            "ratio": r["ratio"],
+            "meets_bar": r["meets_bar"],
+        }
+    ]
 
 
 def measure(groups: tuple[str, ...], quick: bool) -> list[dict]:
@@ -507,6 +568,10 @@ def measure(groups: tuple[str, ...], quick: bool) -> list[dict]:
         rows += import_rows(quick)
     if "commands" in groups:
         rows += user_rows(quick)
+    if "certset" in groups:
+        rows += certset_rows(quick)
+    if "lambda" in groups:
+        rows += lambda_rows(quick)
     return rows
 
 
@@ -518,8 +583,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-demo", action="store_true", help="skip the demo run")
     parser.add_argument(
         "--rows",
-        default=",".join(GROUPS),
-        help=f"comma-separated groups of rows (default: all of {','.join(GROUPS)})",
+        default=",".join(DEFAULT_GROUPS),
+        help=f"comma-separated groups of rows of {','.join(GROUPS)} (default: all but the "
+        "last two)",
     )
     parser.add_argument(
         "--tests", action="store_true", help="also time the README's pytest (minutes)"
