@@ -39,10 +39,14 @@ def residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
     matrices δ = [δη, δφ/φ_s], ρ_max the largest ‖M^{-1/2}δ‖₂: every row of ``rho`` then
     has δ = FΔ with ‖Δ‖₂ ≤ 1."""
     d = residual_matrices(rho, idx, scale, n, phi_scale)
-    lam, V = np.linalg.eigh(np.einsum("kij,klj->il", d, d) / max(len(d), 1))
+    flat = d.transpose(1, 0, 2).reshape(n, -1)  # Σ_k δ_k δ_kᵀ = flat flatᵀ
+    lam, V = np.linalg.eigh(flat @ flat.T / max(len(d), 1))
     lam = np.maximum(lam, BLOCK_RTOL * max(float(lam[-1]), 1e-300))
     root = (V * np.sqrt(lam)) @ V.T
-    radius = float(np.linalg.norm(np.linalg.solve(root, d), ord=2, axis=(1, 2)).max())
+    # ‖M^{-1/2}δ‖₂² = λ_max(XXᵀ), X = M^{-1/2}δ: an n×n eigenvalue per residual, not an SVD.
+    X = ((V / np.sqrt(lam)) @ V.T) @ d
+    top = np.linalg.eigvalsh(X @ X.transpose(0, 2, 1))[:, -1] if len(X) else np.zeros(1)
+    radius = float(np.sqrt(max(float(top.max()), 0.0)))
     return root * max(radius, 1e-300)
 
 
