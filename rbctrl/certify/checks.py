@@ -61,7 +61,7 @@ __all__ = [
 
 #: Independent (parameter draw, state) pairs on which a set's coverage is measured:
 #: full and quick designs.
-COVERAGE_DRAWS = {"full": 100_000, "quick": 10_000}
+COVERAGE_DRAWS = {"full": 100_000, "quick": 100_000}
 #: Pairs per batch of the coverage draws (each batch: that many parameter draws and states,
 #: draw i at state i; computed pair by pair, so a batch costs its pairs, not their square).
 COVERAGE_BATCH = 10_000

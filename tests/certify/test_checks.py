@@ -56,7 +56,7 @@ def test_worst_plant_and_sampled_data_in_design_json(rr_design):
 
 def test_ellipsoid_design_names_its_set(rr_unc):
     """A design over the ellipsoid states a set certificate with its measured coverage of
-    10 000 independent draws in quick mode and every check model within γ."""
+    100 000 independent draws in quick mode too and every check model within γ."""
     from rbctrl.pipeline.design import run_design
     from rbctrl.synthesis.options import SynthesisOptions
 
@@ -64,7 +64,7 @@ def test_ellipsoid_design_names_its_set(rr_unc):
     design = run_design(rr_unc.robot, unc=rr_unc, synthesis=options)
     p = design.checks.polytope
     assert design.polytope.method == "ellipsoid" and p.set_name.startswith("ellipsoid")
-    assert p.n_samples == 10_000 and p.coverage_low <= p.coverage <= p.coverage_high
+    assert p.n_samples == 100_000 and p.coverage_low <= p.coverage <= p.coverage_high
     assert "set certificate" in design.checks.headline()
     assert max(design.result.hinf_norms) <= design.result.gamma * (1 + 1e-4)
 

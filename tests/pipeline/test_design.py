@@ -220,7 +220,7 @@ def test_the_paper_region_may_lack_a_disk():
 
 def test_hybrid_design_is_calibrated_and_reads_back(rr_unc, tmp_path):
     """``polytope="hybrid"``: the set is calibrated on independent draws, its coverage of
-    10 000 further independent draws (quick) is ≥ 99 % with an interval around it, every
+    100 000 further independent draws (quick too) is ≥ 99 % with an interval around it, every
     check model is within γ, its full-block residual has one scalar multiplier per box
     corner, and design.json is accepted by the loader with the same K."""
     out = tmp_path / "hybrid.json"
@@ -228,7 +228,7 @@ def test_hybrid_design_is_calibrated_and_reads_back(rr_unc, tmp_path):
     design = run_design(rr_unc.robot, unc=rr_unc, synthesis=options, out=out)
     p = design.checks.polytope
     assert design.polytope.method == "hybrid" and "calibrated" in design.polytope.description
-    assert p.n_samples == 10_000 and p.coverage >= 0.99
+    assert p.n_samples == 100_000 and p.coverage >= 0.99
     assert p.coverage_low <= p.coverage <= p.coverage_high
     assert max(design.result.hinf_norms) <= design.result.gamma * (1 + 1e-4)
     assert "full-block" in design.polytope.description and design.result.multipliers == 1
