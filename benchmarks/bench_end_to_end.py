@@ -45,8 +45,9 @@ def _load() -> float | None:
     return os.getloadavg()[0] if hasattr(os, "getloadavg") else None
 
 
-def run_child(cmd: list[str], cwd: Path | None = None) -> dict:
-    """Run ``cmd`` in a fresh process; its wall [s], CPU [s], peak RSS [MB] and exit status."""
+def run_child(cmd: list[str], cwd: Path | None = None, expect: int = 0) -> dict:
+    """Run ``cmd`` in a fresh process; its wall [s], CPU [s], peak RSS [MB] and stderr's
+    last line. An exit status other than ``expect`` raises."""
     with tempfile.TemporaryFile() as err:
         t0 = time.perf_counter()
         proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=err)
@@ -55,9 +56,10 @@ def run_child(cmd: list[str], cwd: Path | None = None) -> dict:
         proc.returncode = os.waitstatus_to_exitcode(status)
         err.seek(0)
         tail = err.read()[-2000:].decode(errors="replace")
-    if proc.returncode != 0:
+    if proc.returncode != expect:
         raise RuntimeError(f"{' '.join(cmd)} exited with {proc.returncode}: {tail}")
     return {
+        "last_line": (tail.strip().splitlines() or [""])[-1],
         "wall_s": wall,
         "cpu_s": usage.ru_utime + usage.ru_stime,
         "max_rss_mb": usage.ru_maxrss / 1024.0,  # kB on Linux
@@ -83,23 +85,30 @@ def demo_stages(folder: Path) -> dict | None:
     return None
 
 
-def _row(name: str, cmd: list[str], repeats: int = 1, cwd: Path | None = None) -> dict:
+def _row(
+    name: str, cmd: list[str], repeats: int = 1, cwd: Path | None = None, expect: int = 0
+) -> dict:
     """One command, best of ``repeats`` fresh runs, in ``cwd`` or else an empty folder; a
-    demo's row carries the stage times of its best run (:func:`demo_stages`)."""
+    demo's row carries the stage times of its best run (:func:`demo_stages`); a command
+    expected to fail (exit status ``expect``) carries its one-line error."""
     load0 = _load()
     best: dict | None = None
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as tmp:
-            res = run_child(cmd, cwd=cwd or Path(tmp))
+            res = run_child(cmd, cwd=cwd or Path(tmp), expect=expect)
             res["stages"] = demo_stages(cwd or Path(tmp))
         if best is None or res["wall_s"] < best["wall_s"]:
             best = res
     assert best is not None
     extra = {"stages": best["stages"]} if best["stages"] else {}
+    unit = "s wall, fresh process (baseline: its CPU s)"
+    if expect:
+        extra["error"] = best["last_line"]
+        unit += f"; exit {expect}: {best['last_line'][:48]}…"
     return {
         "name": name,
         "value": best["wall_s"],
-        "unit": "s wall, fresh process (baseline: its CPU s)",
+        "unit": unit,
         "baseline": best["cpu_s"],
         "ratio": best["wall_s"] / best["cpu_s"],
         "max_rss_mb": best["max_rss_mb"],
@@ -130,7 +139,12 @@ def user_rows(quick: bool) -> list[dict]:
                 [*rb, "design", "ur5", "--uncertainty", payload, "--out", "design.json"],
             ),
         ]
-    return [_row(name, cmd) for name, cmd in jobs]
+    rows = [_row(name, cmd) for name, cmd in jobs]
+    if not quick:  # issue 19: a borderline-infeasible request ends in <= 10 s, saying so
+        for arm in ("ur5", "xarm7"):
+            cmd = [*rb, "design", arm, "--alpha", "50", "--radius", "51", "--out", "d.json"]
+            rows.append(_row(f"e2e_design_{arm}_infeasible_region", cmd, expect=2))
+    return rows
 
 
 def _pair(name: str, cmd: list[str], base: list[str], repeats: int, what: str) -> dict:

@@ -300,7 +300,11 @@ def run_design(
             elif poly.method == "hybrid":  # box corners, each with the residual (D-scaled)
                 try:
                     result = synthesize_norm_bounded(
-                        poly, multipliers="full", time_limit=HYBRID_TIME_LIMIT, **kwargs
+                        poly,
+                        multipliers="full",
+                        time_limit=HYBRID_TIME_LIMIT,
+                        stop_at_infeasible=synthesis.polytope == "auto",  # the PCA box next
+                        **kwargs,
                     )
                 except (InfeasibleError, SolverError, InvalidInputError) as exc:
                     if synthesis.polytope != "auto":

@@ -281,6 +281,7 @@ def synthesize_norm_bounded(
     fallback: bool = True,
     time_limit: float = TIME_LIMIT,
     k_bound: float | None = None,
+    stop_at_infeasible: bool = False,
 ) -> NormBoundedResult:
     """Minimise γ over the ellipsoidal set ``uset``; return the verified design.
 
@@ -298,10 +299,14 @@ def synthesize_norm_bounded(
         solver: First back-end ("IPM", "CLARABEL", "SCS"); the next on failure.
         time_limit: Wall-time cap of the chain [s].
         k_bound: Not supported here (InvalidInputError unless None).
+        stop_at_infeasible: End the chain at the first back-end that finds the LMIs
+            infeasible (for a caller with a plan B, e.g. ``auto``'s fallback to the PCA
+            box: the other back-ends would take seconds to confirm it).
 
     Raises:
         InfeasibleError: Every back-end that answered found the LMIs infeasible (the
-            IPM's Farkas proof holds for a bounded x only, so Clarabel is asked too).
+            IPM's Farkas proof holds for a bounded x only, so Clarabel is asked too,
+            unless ``stop_at_infeasible``).
         SolverError: No back-end returned an answer that passes the checks.
     """
     if k_bound is not None:
@@ -338,6 +343,8 @@ def synthesize_norm_bounded(
         attempts.append(f"{name}:{sol.status}")
         if sol.status == "infeasible":  # the IPM's proof is for |x| <= R: ask the next one
             infeasible.append(f"{name}{'; ' + sol.info if sol.info else ''}")
+            if stop_at_infeasible:
+                break
             continue
         x, margin, why = _accept(prog, sol, 5 * n)
         if x is None:

@@ -158,3 +158,26 @@ def test_full_scaling_is_never_worse_than_two_multipliers(rr_set):
     g2 = synthesize_norm_bounded(small, multipliers=2, **kw).gamma
     gf = synthesize_norm_bounded(small, multipliers="full", **kw).gamma
     assert gf <= g2 * (1 + 1e-4)
+
+
+def test_an_infeasible_answer_ends_the_chain_only_when_asked(rr_set, monkeypatch):
+    """A back-end that finds the LMIs infeasible ends the chain with ``stop_at_infeasible``
+    (one back-end asked); without it every back-end of the chain is asked, and either way
+    the error says "infeasible"."""
+    from types import SimpleNamespace
+
+    from rbctrl.errors import InfeasibleError
+    from rbctrl.synthesis import norm_bounded
+
+    asked: list[str] = []
+
+    def infeasible(prog, c, name, opts, time_limit):
+        asked.append(name)
+        return SimpleNamespace(status="infeasible", info="a proof", solver=name)
+
+    monkeypatch.setattr(norm_bounded._sdp, "solve", infeasible)
+    for stop, expected in ((True, ["IPM"]), (False, ["IPM", "CLARABEL", "SCS"])):
+        asked.clear()
+        with pytest.raises(InfeasibleError, match="infeasible"):
+            synthesize_norm_bounded(rr_set, stop_at_infeasible=stop)
+        assert asked == expected
