@@ -205,6 +205,7 @@ def load_mjcf(
     _check_model(full)
     coupled = {e.get(k) for e in elems if e.tag == "joint" and e.get("joint1")
                for k in ("joint1", "joint2") if e.get(k)}  # fmt: skip
+    renamed: dict[str, str] = {}  # joint renamed in the model -> its name in the file
     try:
         model, tip_name = reduce_to_chain(
             full, locked_joints=locked_joints, tip=tip, coupled=coupled
@@ -213,6 +214,7 @@ def load_mjcf(
         if "Several frames match" not in exc.message:
             raise
         locked = _rename_repeated_frames(full, {full.names[j] for j in exc.context["value"]})
+        renamed = {f"{n}_joint": n for n in locked}
         coupled = {f"{n}_joint" if n in locked else n for n in coupled}
         if locked_joints is not None:
             locked_joints = [f"{n}_joint" if n in locked else n for n in locked_joints]
@@ -235,5 +237,8 @@ def load_mjcf(
         package_dirs=roots,
         mesh_files=(),
         visual_loader=None,
-        locked_joints=tuple(n for n in full.names[1:] if not model.existJointName(n)),
+        # by the file's names, so that the same locks rebuild the same model
+        locked_joints=tuple(
+            renamed.get(n, n) for n in full.names[1:] if not model.existJointName(n)
+        ),
     )

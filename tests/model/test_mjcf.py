@@ -48,11 +48,16 @@ def test_a_two_link_mjcf_has_the_dynamics_pinocchio_builds(tmp_path):
 
 def test_so101_loads_with_its_gripper_locked_and_the_actuators_named(recwarn):
     """SO-101's MJCF (two <default> blocks, a joint named like its body) gives the five arm
-    joints, the gripper locked, and one warning for its actuators."""
+    joints, the gripper locked (by the file's name, so that the same locks rebuild the same
+    arm, as a worker process does), and one warning for its actuators."""
     arm = Robot.from_urdf(SO101)
-    assert arm.nv == 5 and arm.locked_joints == ("gripper_joint",)
+    assert arm.nv == 5 and arm.locked_joints == ("gripper",)
     msgs = [str(w.message) for w in recwarn if issubclass(w.category, RobotLoadWarning)]
     assert sum("<actuator>" in m for m in msgs) == 1
+    again = Robot.from_urdf(SO101, locked_joints=arm.locked_joints)
+    q = np.linspace(-0.5, 0.5, 5)
+    assert again.locked_joints == arm.locked_joints
+    np.testing.assert_array_equal(again.mass_matrix(q), arm.mass_matrix(q))
 
 
 def test_unsupported_sections_are_named_one_line_each(tmp_path):
