@@ -1,7 +1,9 @@
 """Fresh-plant check of a designed gain: batched Hamiltonian tests over frozen-state models.
 
-Nothing here uses the LMI certificate; decisions are those of
-:func:`rbctrl.synthesis.norms.hinf_norm`, per plant, batched.
+No decision here rests on the LMI certificate: they are those of
+:func:`rbctrl.synthesis.norms.hinf_norm`, per plant, batched. The design's W may only prune
+the search for the worst norm (a model its bounded-real inequality proves below the running
+worst cannot be the worst); every number is the one without it.
 Sign convention: x = [e; ė], u = −Kx, so :math:`A_{cl} = A - BK`.
 """
 

@@ -28,9 +28,11 @@ class SynthesisOptions:
     Attributes
     ----------
     polytope : str
-        ``"auto"`` (box over the varying entries for few joints, else a PCA box),
-        ``"box"``, ``"pca"`` or ``"paper"`` (Eqs. (37)–(38)); with ``paper`` and
-        ``"auto"`` the paper's polytope.
+        ``"auto"`` (box over the varying entries up to two joints, else the calibrated
+        ``"hybrid"`` set: a PCA box plus a norm-bounded residual, with the PCA box and
+        cutting planes as its fallback), ``"box"``, ``"pca"``, ``"ellipsoid"``,
+        ``"hybrid"`` or ``"paper"`` (Eqs. (37)–(38)); with ``paper`` and ``"auto"`` the
+        paper's polytope.
     region : PoleRegion
         Re s < −α [1/s], |s| < r [rad/s], damping ≥ ζ. A disk is required unless
         ``paper`` (without it the gains are unbounded, notebook 03).
