@@ -402,7 +402,7 @@ def _screen(K, level: float, samples, weights, found: _Decided):
     N, S = samples.n_parameter_samples, samples.n_state_samples
     stable = found.stable.reshape(S, N)
     lower = np.where(stable, found.lower.reshape(S, N), np.inf)
-    reach = ~stable.all(axis=0) | (lower >= float(level)).any(axis=0)
+    reach = np.asarray(~stable.all(axis=0) | (lower >= float(level)).any(axis=0))
     for i, v in found.exact.items():  # a norm already computed decides its plant
         reach[i % N] |= v >= float(level)
     rest = np.flatnonzero(~reach)

@@ -134,7 +134,7 @@ def run_hold_check(
             qd = rest_reference(robot, loaded, K, q) if aim else q
             run = simulate(
                 loaded, ctrl, JointStep(qd, qd), duration=duration, dt=dt, q0=qd, noise=noise,
-                seed=[seed, a, b], friction=friction,
+                seed=np.random.SeedSequence([seed, a, b]), friction=friction,
             )  # fmt: skip
             last = run.t >= run.t[-1] - TAIL
             earlier = (run.t >= run.t[-1] - 1.0 - TAIL) & (run.t < run.t[-1] - 1.0)

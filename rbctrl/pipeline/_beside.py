@@ -17,6 +17,7 @@ import os
 import sys
 import warnings
 from collections.abc import Callable
+from multiprocessing.connection import Connection
 from typing import Generic, TypeVar
 
 __all__ = ["Beside", "beside"]
@@ -24,7 +25,7 @@ __all__ = ["Beside", "beside"]
 T = TypeVar("T")
 
 
-def _child(fn: Callable[[], object], conn) -> None:
+def _child(fn: Callable[[], object], conn: Connection) -> None:
     with warnings.catch_warnings(record=True) as caught:  # the caller's filters, recorded
         try:
             out: tuple = ("ok", fn())
@@ -72,13 +73,13 @@ class Beside(Generic[T]):
         """Stop the child (the caller no longer needs the answer)."""
         if self._proc is not None and self._proc.is_alive():
             self._proc.terminate()
-        if self._proc is not None:
+        if self._proc is not None and self._conn is not None:
             self._proc.join()
             self._conn.close()
 
     def result(self) -> T:
         """The call's answer; an exception of the call is raised here."""
-        if self._proc is None:
+        if self._proc is None or self._conn is None:
             return self._fn()
         try:
             kind, value, found = self._conn.recv()

@@ -9,6 +9,7 @@ import dataclasses
 import os
 import warnings
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -279,10 +280,11 @@ def run_design(
     # The set's coverage (independent draws) needs no K: measured beside the synthesis.
     n_fresh = len(unc.fresh.eta)
     covered = beside(
-        lambda: design_coverage(
-            unc.robot, unc.spec, poly, cov, n_fresh, seed=seed, quick=synthesis.quick
+        partial(
+            design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh, seed=seed,
+            quick=synthesis.quick,
         )
-    )
+    )  # fmt: skip
     searches = None
     try:
         kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
@@ -315,11 +317,10 @@ def run_design(
                     poly = dataclasses.replace(poly, description=poly.description + why)
                     cov = coverage(poly, unc.fresh)
                     covered.cancel()
-                    fallback = poly
                     covered = beside(
-                        lambda: design_coverage(
-                            unc.robot, unc.spec, fallback, cov, n_fresh, seed=seed,
-                            quick=synthesis.quick,
+                        partial(
+                            design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
+                            seed=seed, quick=synthesis.quick,
                         )
                     )  # fmt: skip
             if result is None:

@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor, Future
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -27,10 +28,14 @@ from rbctrl.experiments.options import ExperimentOptions
 from rbctrl.experiments.scenarios import ExperimentResult
 from rbctrl.pipeline.experiments import EXPERIMENTS, run_one, start_montecarlo
 
+if TYPE_CHECKING:
+    from rbctrl.experiments.montecarlo import MonteCarloResult
+    from rbctrl.model.robot import Robot
+
 __all__ = ["EarlyRuns", "merge", "start_early"]
 
 
-def run_job(job: tuple) -> ExperimentResult:
+def run_job(job: tuple) -> ExperimentResult | MonteCarloResult:
     """One experiment of the early controllers in a worker (module-level, picklable): the
     robot rebuilt from its spec; an experiment that cannot run is a result saying why."""
     spec, name, pairs, options = job
@@ -69,7 +74,7 @@ class EarlyRuns:
 
 
 def start_early(
-    robot,
+    robot: Robot,
     gains: Mapping[str, np.ndarray],
     options: ExperimentOptions,
     executor: Executor,
@@ -95,7 +100,7 @@ def start_early(
     return EarlyRuns(gains_run, options, tuple(wanted), futures, mc)
 
 
-def merge(first, second):
+def merge(first: Any, second: Any) -> Any:
     """One experiment's result of two disjoint sets of controllers, ``first``'s first
     (runs or Monte Carlo responses, metrics, divergences); an experiment that could not run
     in either half could not run."""
