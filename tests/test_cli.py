@@ -238,6 +238,7 @@ def qarm_design(tmp_path_factory):
     return out, pkg
 
 
+@pytest.mark.slow  # a QArm design (the fixture, ~5 s)
 def test_plants_of_an_arm_that_needs_package_dirs(qarm_design, tmp_path, capsys):
     """plants refuses the design without --package-dir in one line saying how to fix it,
     writes N URDFs and worst.urdf with it, names worst.urdf, and refuses a non-empty --out
@@ -262,6 +263,7 @@ def test_plants_of_an_arm_that_needs_package_dirs(qarm_design, tmp_path, capsys)
     assert main([*argv, "--force"]) == 0
 
 
+@pytest.mark.slow  # a QArm design (the fixture, ~5 s)
 def test_api_loads_and_exports_an_arm_that_needs_package_dirs(qarm_design, tmp_path):
     """Design.load and export_design_plants take package_dirs; without them the error
     names package_dirs= (the API's fix) and --package-dir (the CLI's)."""

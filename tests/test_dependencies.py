@@ -38,6 +38,7 @@ USE = {
     "nbformat": r'importorskip\("nbformat"\)',
     "ipykernel": r'importorskip\("ipykernel"\)',
     "distributed": r'importorskip\("distributed"\)|import distributed',
+    "docutils": r'importorskip\("docutils.core"\)',
     "ruff": None,  # the linter: run, not imported
     "sphinx": r"sphinx\.ext\.autodoc",  # the docs builder, configured in docs/conf.py
     "myst-nb": r'"myst_nb"',
