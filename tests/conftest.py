@@ -25,6 +25,16 @@ def rr():
 
 
 @pytest.fixture(scope="session")
+def rr_frictionless(rr):
+    """The RR arm without Coulomb friction (its rest point is unique)."""
+    from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
+
+    return robot_with_body_parameters(
+        rr, rr.dynamic_parameters().reshape(2, 10), coulomb=[0.0, 0.0]
+    )
+
+
+@pytest.fixture(scope="session")
 def ur5():
     """UR5 from example-robot-data (treat as read-only)."""
     from rbctrl.model.robot import Robot

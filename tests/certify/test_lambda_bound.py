@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from lambda_cases import K_RR, rr_payload_spec
 
 from rbctrl.certify.lambda_bound import (
     LambdaBound,
@@ -13,41 +14,19 @@ from rbctrl.certify.lambda_bound import (
 )
 from rbctrl.errors import InvalidInputError
 from rbctrl.experiments.pickup import run_hold_check
-from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
 from rbctrl.uncertainty.sampling import sample_error_models
 from rbctrl.uncertainty.spec import load_spec
 
-K_RR = np.hstack([100.0 * np.eye(2), 20.0 * np.eye(2)])
-STATES = "[states]\nq = [[0.0, 3.14159265], [0.0, 3.14159265]]\nv = [[-1.0, 1.0], [-1.0, 1.0]]\n"
 
-
-@pytest.fixture(scope="module")
-def frictionless(rr):
-    """The RR arm without Coulomb friction (its rest point is unique)."""
-    return robot_with_body_parameters(
-        rr, rr.dynamic_parameters().reshape(2, 10), coulomb=np.zeros(2)
-    )
-
-
-def _spec(robot, tmp_path, payload="[0.0, 0.3]", masses=True):
-    text = "[parameters]\n"
-    if masses:
-        text += '"link1.mass" = { sigma_percent = 0.0653 }\n'
-        text += '"link2.mass" = { sigma_percent = 0.0291 }\n'
-    path = tmp_path / "spec.toml"
-    path.write_text(text + STATES + f"[payload]\nmass = {payload}\n")
-    return load_spec(robot, path)
-
-
-def test_hold_without_friction_is_bounded_within_three_times(frictionless, tmp_path):
+def test_hold_without_friction_is_bounded_within_three_times(rr_frictionless, tmp_path):
     """Holding still after picking up 0.15 or 0.3 kg (no friction): every simulated steady
     error is within the certified bound, and the bound is ≤ 3× the largest of them."""
-    spec = _spec(frictionless, tmp_path)
-    s = sample_error_models(frictionless, spec, 20, 20, seed=1)
-    lb = lambda_bound(frictionless, spec, K_RR, s, n_states=64)
+    spec = rr_payload_spec(rr_frictionless, tmp_path)
+    s = sample_error_models(rr_frictionless, spec, 20, 20, seed=1)
+    lb = lambda_bound(rr_frictionless, spec, K_RR, s, n_states=64)
     poses = np.vstack([[0.6, 0.9], lb.worst_q])
     hold = run_hold_check(
-        frictionless, K_RR, lb, [0.15, 0.3], poses, payload=spec.payload, duration=3.0
+        rr_frictionless, K_RR, lb, [0.15, 0.3], poses, payload=spec.payload, duration=3.0
     )
     assert hold.holds and hold.largest > 0.01
     assert hold.ratio <= 3.0
@@ -69,12 +48,12 @@ def test_hold_with_stick_slip_friction_stays_bounded(rr, tmp_path):
     assert hold.holds
 
 
-def test_lambda_range_margin_and_sentence(frictionless, tmp_path):
+def test_lambda_range_margin_and_sentence(rr_frictionless, tmp_path):
     """λ̄ is the margin times the sampled max |λ_i|; the sentence names both channels; a
     margin below 1 is refused."""
-    spec = _spec(frictionless, tmp_path)
-    s = sample_error_models(frictionless, spec, 10, 10, seed=2)
-    lb = lambda_bound(frictionless, spec, K_RR, s, margin=1.25, n_states=16)
+    spec = rr_payload_spec(rr_frictionless, tmp_path)
+    s = sample_error_models(rr_frictionless, spec, 10, 10, seed=2)
+    lb = lambda_bound(rr_frictionless, spec, K_RR, s, margin=1.25, n_states=16)
     np.testing.assert_allclose(lb.lambda_max, 1.25 * np.abs(s.lam).max(axis=0))
     assert lb.n_samples == 100 and np.isnan(lb.peak)
     text = error_sentence(lb, gamma=2.5)
@@ -82,15 +61,15 @@ def test_lambda_range_margin_and_sentence(frictionless, tmp_path):
     assert "2.5 ||w||_2" in text and "||w||_2" not in error_sentence(lb)
     assert lb.to_dict()["per_joint_peak_rad"] == [None, None]
     with pytest.raises(InvalidInputError, match="margin"):
-        lambda_bound(frictionless, spec, K_RR, s, margin=0.5)
+        lambda_bound(rr_frictionless, spec, K_RR, s, margin=0.5)
 
 
-def test_sentence_names_the_covered_set_and_round_trips(frictionless, rr, tmp_path):
+def test_sentence_names_the_covered_set_and_round_trips(rr_frictionless, rr, tmp_path):
     """The sentence says which set the bound covers (the state box's rest poses, the
     parameters, friction or none); the design.json block reads back to the same bound."""
-    spec = _spec(frictionless, tmp_path)
-    s = sample_error_models(frictionless, spec, 5, 5, seed=3)
-    lb = lambda_bound(frictionless, spec, K_RR, s, n_states=16)
+    spec = rr_payload_spec(rr_frictionless, tmp_path)
+    s = sample_error_models(rr_frictionless, spec, 5, 5, seed=3)
+    lb = lambda_bound(rr_frictionless, spec, K_RR, s, n_states=16)
     text = error_sentence(lb, gamma=1.5)
     assert (
         "over rest poses in the state box" in text

@@ -5,65 +5,42 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-import pytest
+from lambda_cases import K_RR, rr_payload_spec
 
 from rbctrl.certify.lambda_steady import SEARCH_MARGIN, steady_bound
-from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
 from rbctrl.uncertainty.payload import attach_payload, fix_payload_mass
-from rbctrl.uncertainty.spec import load_spec
-
-K_RR = np.hstack([100.0 * np.eye(2), 20.0 * np.eye(2)])
-STATES = "[states]\nq = [[0.0, 3.14159265], [0.0, 3.14159265]]\nv = [[-1.0, 1.0], [-1.0, 1.0]]\n"
 
 
-@pytest.fixture(scope="module")
-def frictionless(rr):
-    """The RR arm without Coulomb friction (its rest point is unique)."""
-    return robot_with_body_parameters(
-        rr, rr.dynamic_parameters().reshape(2, 10), coulomb=np.zeros(2)
-    )
-
-
-def _spec(robot, tmp_path, payload="[0.0, 0.3]", masses=True):
-    text = "[parameters]\n"
-    if masses:
-        text += '"link1.mass" = { sigma_percent = 0.0653 }\n'
-        text += '"link2.mass" = { sigma_percent = 0.0291 }\n'
-    path = tmp_path / "spec.toml"
-    path.write_text(text + STATES + f"[payload]\nmass = {payload}\n")
-    return load_spec(robot, path)
-
-
-def test_single_pose_fixed_payload_is_the_rest_error(frictionless, tmp_path):
+def test_single_pose_fixed_payload_is_the_rest_error(rr_frictionless, tmp_path):
     """One pose, a fixed 0.3 kg payload, no friction: the steady bound is
     |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| (times the search margin) with g_loaded from a loaded copy's
     own gravity."""
-    spec = fix_payload_mass(_spec(frictionless, tmp_path, masses=False), 0.3)
+    spec = fix_payload_mass(rr_payload_spec(rr_frictionless, tmp_path, masses=False), 0.3)
     q = np.array([0.7, 0.4])
     spec = replace(spec, q_range=np.array([q, q]).T)
-    bound, widen, _, _, _ = steady_bound(frictionless, spec, K_RR, n_states=4)
-    dg = attach_payload(frictionless, spec.payload, 0.3).gravity(q) - frictionless.gravity(q)
-    ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(frictionless.mass_matrix(q), dg)))
+    bound, widen, _, _, _ = steady_bound(rr_frictionless, spec, K_RR, n_states=4)
+    dg = attach_payload(rr_frictionless, spec.payload, 0.3).gravity(q) - rr_frictionless.gravity(q)
+    ref = np.abs(np.linalg.solve(K_RR[:, :2], np.linalg.solve(rr_frictionless.mass_matrix(q), dg)))
     np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * ref, rtol=1e-9)
     assert np.all(widen == 0.0)
 
 
-def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path):
+def test_corners_give_the_extreme_over_the_parameter_box(rr_frictionless, tmp_path):
     """At one pose the bound over masses ±3σ and payload 0–0.3 kg equals the largest
     |e_ss| over an 11 × 11 × 11 grid of the box (the map is multilinear: corners win), times
     the search margin."""
-    spec = _spec(frictionless, tmp_path)
+    spec = rr_payload_spec(rr_frictionless, tmp_path)
     q = np.array([1.1, 0.5])
     spec1 = replace(spec, q_range=np.array([q, q]).T)
-    bound, _, _, n_corners, _ = steady_bound(frictionless, spec1, K_RR, n_states=4)
+    bound, _, _, n_corners, _ = steady_bound(rr_frictionless, spec1, K_RR, n_states=4)
     assert n_corners == 8
-    M_hat, g_hat = frictionless.mass_matrix(q), frictionless.gravity(q)
-    links = {lp.link: lp for lp in frictionless.links}
+    M_hat, g_hat = rr_frictionless.mass_matrix(q), rr_frictionless.gravity(q)
+    links = {lp.link: lp for lp in rr_frictionless.links}
     worst = np.zeros(2)
     for x1 in np.linspace(-3, 3, 11):
         for x2 in np.linspace(-3, 3, 11):
             scale = {"link1": 1 + 0.0653e-2 * x1, "link2": 1 + 0.0291e-2 * x2}
-            plant = frictionless.perturbed(mass_scale=scale)
+            plant = rr_frictionless.perturbed(mass_scale=scale)
             assert set(scale) <= set(links)
             for m in np.linspace(0.0, 0.3, 11):
                 dg = attach_payload(plant, spec.payload, m).gravity(q) - g_hat
@@ -72,16 +49,16 @@ def test_corners_give_the_extreme_over_the_parameter_box(frictionless, tmp_path)
     np.testing.assert_allclose(bound, (1 + SEARCH_MARGIN) * worst, rtol=1e-6)
 
 
-def test_bound_is_above_a_dense_grid_of_the_state_box(frictionless, tmp_path):
+def test_bound_is_above_a_dense_grid_of_the_state_box(rr_frictionless, tmp_path):
     """Over the whole RR state box the searched bound is ≥ the largest exact rest error
     |K_p⁻¹M̂⁻¹(g − ĝ)| on a 41 × 41 grid of q at every corner of the parameter box (masses
     ±3σ, payload 0 or 0.3 kg, plants built by perturbing and loading the model), and within
     2 % of it (the search is not looser than the grid's resolution)."""
-    spec = _spec(frictionless, tmp_path)
-    bound, _, _, _, info = steady_bound(frictionless, spec, K_RR, n_states=64, n_check=64)
+    spec = rr_payload_spec(rr_frictionless, tmp_path)
+    bound, _, _, _, info = steady_bound(rr_frictionless, spec, K_RR, n_states=64, n_check=64)
     plants = [
         attach_payload(
-            frictionless.perturbed(
+            rr_frictionless.perturbed(
                 mass_scale={"link1": 1 + 3 * s1 * 0.0653e-2, "link2": 1 + 3 * s2 * 0.0291e-2}
             ),
             spec.payload,
@@ -96,8 +73,8 @@ def test_bound_is_above_a_dense_grid_of_the_state_box(frictionless, tmp_path):
     for q1 in np.linspace(a, b, 41):
         for q2 in np.linspace(c, d, 41):
             q = np.array([q1, q2])
-            A = np.linalg.inv(K_RR[:, :2]) @ np.linalg.inv(frictionless.mass_matrix(q))
-            g_hat = frictionless.gravity(q)
+            A = np.linalg.inv(K_RR[:, :2]) @ np.linalg.inv(rr_frictionless.mass_matrix(q))
+            g_hat = rr_frictionless.gravity(q)
             for plant in plants:
                 worst = np.maximum(worst, np.abs(A @ (plant.gravity(q) - g_hat)))
     assert np.all(bound >= worst)

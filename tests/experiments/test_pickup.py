@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from lambda_cases import K_RR, stand_in_bound
 
 from rbctrl.control.baselines import pd_gain
 from rbctrl.errors import SimulationError
@@ -114,35 +115,6 @@ def test_ur5_payload_design_certifies(ur5):
     assert d.uncertainty.spec.to_dict()["payload"]["mass_range_kg"] == [0.0, 3.0]
 
 
-@pytest.fixture(scope="module")
-def rr_frictionless(rr):
-    """The RR arm without Coulomb friction (a unique rest point)."""
-    from rbctrl.uncertainty.inertia_sampling import robot_with_body_parameters
-
-    return robot_with_body_parameters(
-        rr, rr.dynamic_parameters().reshape(2, 10), coulomb=np.zeros(2)
-    )
-
-
-K_RR = np.hstack([100.0 * np.eye(2), 20.0 * np.eye(2)])
-
-
-def _bound(steady, peak):
-    from rbctrl.certify.lambda_bound import LambdaBound
-
-    return LambdaBound(
-        per_joint_steady=np.array(steady),
-        per_joint_peak=np.array(peak),
-        lambda_max=np.ones(2),
-        n_samples=1,
-        method="test",
-        margin=1.0,
-        steady_friction=np.zeros(2),
-        worst_q=np.zeros((2, 2)),
-        n_corners=0,
-    )
-
-
 def test_pickup_records_bound_over_error(rr_frictionless):
     """run_pickup with a λ bound records, per joint, the steady bound over the error of a
     hold at q0 after the pick-up (which equals the rest error |K_p⁻¹M̂⁻¹(g_loaded − ĝ)| at
@@ -151,7 +123,7 @@ def test_pickup_records_bound_over_error(rr_frictionless):
 
     robot = rr_frictionless
     q = np.array([0.6, 0.9])
-    bound = _bound([0.5, 0.4], [0.8, 0.7])
+    bound = stand_in_bound([0.5, 0.4], [0.8, 0.7])
     res = run_pickup(
         robot, {"k": K_RR}, 0.3, t_pick=0.1, duration=1.0, q0=q, lambda_bound=bound,
         hold_duration=4.0,
