@@ -14,6 +14,7 @@ if TYPE_CHECKING:
     from rbctrl.pipeline.design import HYBRID_TIME_LIMIT as HYBRID_TIME_LIMIT
     from rbctrl.pipeline.design import N_CERTIFY as N_CERTIFY
     from rbctrl.pipeline.design import QUICK_CUTS as QUICK_CUTS
+    from rbctrl.pipeline.design import SHAPE_DRAWS as SHAPE_DRAWS
     from rbctrl.pipeline.design import DesignRun as DesignRun
     from rbctrl.pipeline.design import calibration_points as calibration_points
     from rbctrl.pipeline.design import run_design as run_design
@@ -47,6 +48,7 @@ __all__ = [
     "HYBRID_TIME_LIMIT",
     "N_CERTIFY",
     "QUICK_CUTS",
+    "SHAPE_DRAWS",
     "SimulationRun",
     "UncertaintyResult",
     "calibration_points",
@@ -78,6 +80,7 @@ __getattr__, __dir__ = lazy_exports(
         "HYBRID_TIME_LIMIT": "design",
         "N_CERTIFY": "design",
         "QUICK_CUTS": "design",
+        "SHAPE_DRAWS": "design",
         "SimulationRun": "simulate",
         "UncertaintyResult": "uncertainty",
         "calibration_points": "design",

@@ -36,15 +36,19 @@ from rbctrl.model.robot import Robot
 from rbctrl.pipeline._beside import beside
 from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
 from rbctrl.polytope.build import AUTO_PCA_VERTICES, Polytope, build_polytope
+from rbctrl.polytope.calibrated import (
+    CALIBRATION_DRAWS,
+    CALIBRATION_SHARE,
+    SHAPE_DRAWS,
+    calibrated_hybrid,
+    calibration_points,
+)
 from rbctrl.polytope.coverage import coverage
-from rbctrl.polytope.hybrid import calibrate
 from rbctrl.synthesis.cutting_plane import synthesize_with_cuts
 from rbctrl.synthesis.lmi import SynthesisResult, synthesize
 from rbctrl.synthesis.norm_bounded import synthesize_norm_bounded
 from rbctrl.synthesis.options import DEFAULT_SYNTHESIS, SynthesisOptions
 from rbctrl.uncertainty.options import DEFAULT_SAMPLING, SamplingOptions
-from rbctrl.uncertainty.paired import paired_error_models
-from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = [
     "CALIBRATION_DRAWS",
@@ -52,6 +56,7 @@ __all__ = [
     "HYBRID_TIME_LIMIT",
     "N_CERTIFY",
     "QUICK_CUTS",
+    "SHAPE_DRAWS",
     "DesignRun",
     "calibration_points",
     "run_design",
@@ -62,25 +67,8 @@ N_CERTIFY = 1000
 #: Cutting planes in quick mode: fewer re-solves, more cuts each (the certificates then say
 #: whether every build sample was reached).
 QUICK_CUTS = {"max_rounds": 3, "cuts_per_round": 6}
-#: Independent draws that calibrate the scale of a ``"hybrid"`` set (full, quick: the same,
-#: 5 000 left 2–3 draws outside and quick coverages of 99.81–99.89 % on 6 joints), and the
-#: share of them it must hold (its coverage is then measured on further draws).
-CALIBRATION_DRAWS = {"full": 20_000, "quick": 20_000}
-CALIBRATION_SHARE = 0.9995
 #: Wall-time cap of a ``"hybrid"`` synthesis [s] (2^r corner blocks, each with its scaling).
 HYBRID_TIME_LIMIT = 180.0
-#: Seed offset of the calibration draws (apart from the build, fresh-plant and coverage ones).
-_CALIBRATION_SEED = 4_000_037
-
-
-def calibration_points(
-    robot: Robot, spec: UncertaintySpec, *, seed: int = 0, count: int = 20_000
-) -> np.ndarray:
-    """``count`` independent (parameter draw, state) pairs as points p = [vec η; vec φ]
-    (those of :func:`rbctrl.certify.samples.independent_models`, seed apart from every other
-    draw, computed pair by pair by :func:`rbctrl.uncertainty.paired.paired_error_models`)."""
-    eta, phi = paired_error_models(robot, spec, int(count), int(seed) + _CALIBRATION_SEED)
-    return np.concatenate([eta.reshape(len(eta), -1), phi.reshape(len(phi), -1)], axis=1)
 
 
 @dataclass(frozen=True)
@@ -271,10 +259,9 @@ def run_design(
     cov = None if poly is None else unc.coverage[poly.method]
     if poly is None:
         poly = build_polytope(unc.samples, method)
-    if poly.method == "hybrid":  # scaled to hold CALIBRATION_SHARE of independent draws
-        count = CALIBRATION_DRAWS["quick" if synthesis.quick else "full"]
-        pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
-        poly, cov = calibrate(poly, pts, CALIBRATION_SHARE), None
+    if poly.method == "hybrid" and not poly.calibrated:  # shaped, scaled on independent draws
+        poly = calibrated_hybrid(unc.robot, unc.spec, seed=seed, quick=synthesis.quick)
+        cov = None
     if cov is None:
         cov = coverage(poly, unc.fresh)
     # The set's coverage (independent draws) needs no K: measured beside the synthesis.

@@ -14,7 +14,8 @@ from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InvalidInputError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
-from rbctrl.polytope.build import Polytope, build_polytope
+from rbctrl.polytope.build import AUTO_BOX_JOINTS, Polytope, build_polytope
+from rbctrl.polytope.calibrated import calibrated_hybrid
 from rbctrl.polytope.coverage import coverage
 from rbctrl.report.tables import bounds_table
 from rbctrl.uncertainty.options import DEFAULT_SAMPLING, SamplingOptions, fresh_seed
@@ -140,7 +141,12 @@ def run_uncertainty(
     )
     cov, nv, polys = {}, {}, {}
     for method in ("paper", "auto"):
-        poly = build_polytope(samples, method)
+        if method == "auto" and robot.nv > AUTO_BOX_JOINTS:  # issue 19: independent draws
+            poly = calibrated_hybrid(robot, spec, seed=sampling.seed)
+        else:
+            poly = build_polytope(samples, method)
+            if poly.method == "hybrid":
+                poly = calibrated_hybrid(robot, spec, seed=sampling.seed)
         name = poly.method
         cov[name] = coverage(poly, fresh)
         nv[name] = len(poly.vertices)

@@ -17,10 +17,10 @@ default) ρ's matrix δ(ρ) = [δη, δφ/φ_s] in the full block {FΔ : ‖Δ�
 orthogonal decomposition is one admissible split, so its membership test is sufficient).
 The decomposition z = V_r t + ρ is unique: the *gauge* g(z) = max(maxⱼ |t_j − t_j^0|/h_j,
 ‖ξ(ρ)‖ or ‖F⁻¹δ(ρ)‖₂) is at most σ. With σ = 1 + margin every build sample is inside by
-construction; :func:`calibrate` rescales the box and the residual apart until an
-independent calibration batch lies inside at a stated share (issue 19: coverage
-calibrated, not hoped for; the share printed is then measured on further independent
-draws).
+construction; :func:`rbctrl.polytope.calibrated.calibrate` rescales the box and the
+residual apart until an independent calibration batch lies inside at a stated share
+(issue 19: coverage calibrated, not hoped for; the share printed is then measured on
+further independent draws).
 
 For the LMI (:mod:`rbctrl.synthesis.norm_bounded`) every corner of the box is a centre
 with the residual around it (Petersen's lemma per corner, each with its own
@@ -48,7 +48,7 @@ __all__ = [
     "HybridFrame",
     "HybridSet",
     "RESIDUALS",
-    "calibrate",
+    "assemble",
     "hybrid_set",
 ]
 
@@ -56,9 +56,9 @@ __all__ = [
 #: full-block residual 16 blocks of 7 joints take about 9 s CPU; measured with seed 0,
 #: γ / worst fresh plant: Panda 1.507 with 3 and 1.502 with 4, xArm7 1.430 and 1.377).
 DEFAULT_BOX_RANK = {6: 4, 7: 4}
-#: Share of the outside budget 1 − share that :func:`calibrate` gives the box (the residual
-#: ellipsoid then takes the rest; a small box part keeps the residual, where the S-procedure
-#: is conservative, small).
+#: Share of the outside budget 1 − share that :func:`rbctrl.polytope.calibrated.calibrate`
+#: gives the box (the residual then takes the rest; a small box part keeps the residual,
+#: where the S-procedure is conservative, small).
 BOX_PART = 0.1
 #: Residual axes (longest first, this many per joint) whose ends join the check models.
 CHECK_AXES = 2
@@ -88,6 +88,12 @@ class HybridFrame:
     sigma: float
     block: np.ndarray | None = None
     phi_scale: float = 1.0
+    block_right: np.ndarray | None = None
+
+    @property
+    def right(self) -> np.ndarray:
+        """G of the full block δ = FΔG (2n×2n; the identity for a left shape alone)."""
+        return np.eye(2 * self.n) if self.block_right is None else self.block_right
 
     @property
     def n(self) -> int:
@@ -103,7 +109,10 @@ class HybridFrame:
             off = np.linalg.norm(rho - (self.res_basis @ xi).T, axis=1)
             return np.linalg.norm(xi, axis=0), off
         d = residual_matrices(rho, self.idx, self.scale, self.n, self.phi_scale)
-        g = np.linalg.norm(np.linalg.solve(self.block, d), ord=2, axis=(1, 2))
+        X = np.linalg.solve(self.block, d)
+        if self.block_right is not None:  # F⁻¹δG⁻¹ (G symmetric)
+            X = np.linalg.solve(self.block_right, X.transpose(0, 2, 1)).transpose(0, 2, 1)
+        g = np.linalg.norm(X, ord=2, axis=(1, 2))
         return g, np.zeros(len(rho))
 
     def gauge(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -138,6 +147,8 @@ class HybridSet:
         directions: The residual directions (η_k, φ_k), shape (k, 2, n, n), times σ.
         residual_method: ``"covariance"`` or ``"mvee"``.
         explained: Share of the build samples' variance in the box directions.
+        calibrated: Scaled on independent draws
+            (:func:`rbctrl.polytope.calibrated.calibrate`).
     """
 
     method: str
@@ -149,6 +160,7 @@ class HybridSet:
     directions: np.ndarray
     residual_method: str = "covariance"
     explained: float = 1.0
+    calibrated: bool = False
 
     @property
     def n(self) -> int:
@@ -167,6 +179,12 @@ class HybridSet:
         f = self.frame
         return None if f.block is None else (f.sigma * f.block, f.phi_scale)
 
+    @property
+    def block_right(self) -> np.ndarray | None:
+        """G of a two-sided full block [δη, δφ/φ_s] = σFΔG (2n×2n); None for δ = σFΔ or an
+        ellipsoid."""
+        return self.frame.block_right
+
     def points(self) -> np.ndarray:
         """The check models as points p = [vec η; vec φ]."""
         return np.array([np.concatenate([v.eta.ravel(), v.phi.ravel()]) for v in self.vertices])
@@ -182,7 +200,7 @@ class HybridSet:
         p = expand_coordinates((f.mean + f.scale * z)[None], f.idx, n)[0]
         eta, phi = p[: n * n].reshape(n, n), p[n * n :].reshape(n, n)
         if f.block is not None:
-            d = f.sigma * f.block @ np.asarray(xi, dtype=float)
+            d = f.sigma * f.block @ np.asarray(xi, dtype=float) @ f.right
             eta, phi = eta + d[:, :n], phi + f.phi_scale * d[:, n:]
         return error_model(eta, phi)
 
@@ -206,6 +224,7 @@ def hybrid_set(
     sigma: float | None = None,
     scaling: str = "lmi",
     residual: str = "block",
+    two_sided: bool = False,
 ) -> HybridSet:
     """The box-plus-residual set holding every build sample, scaled by σ.
 
@@ -215,7 +234,7 @@ def hybrid_set(
             :data:`DEFAULT_BOX_RANK`.
         method: Residual ellipsoid, ``"covariance"`` or ``"mvee"``.
         margin: σ = 1 + margin when ``sigma`` is None.
-        sigma: The scale σ ≥ 1 (e.g. from :func:`calibrate`).
+        sigma: The scale σ ≥ 1 (e.g. from :func:`rbctrl.polytope.calibrated.calibrate`).
         scaling: s of z = (c − m)/s: ``"lmi"`` (1 on η, max|φ| on φ: the units in which
             the LMI sees B and B₁, so the box takes the directions that move the H∞ norm
             most) or ``"standard"`` (each coordinate's standard deviation).
@@ -225,6 +244,10 @@ def hybrid_set(
             residual's effect by its largest singular value, where an ellipsoid over the
             2n² − r residual coordinates bounds it by the sum over its axes), or
             ``"ellipsoid"`` (``method``'s ellipsoid over the residual coordinates).
+        two_sided: The full block as δ = FΔG, G (2n×2n) shaping its columns
+            (:func:`rbctrl.polytope.residual.residual_block`); False (default): δ = FΔ.
+            Measured on quick designs shaped on paired draws (seed 0), γ with / without:
+            Schunk LWA4P 45.2 / 48.8, Kinova Gen3 162 / 151: no default either way.
 
     Raises:
         PolytopeError: Bad rank, method, margin, σ or residual, or samples that do not vary.
@@ -264,20 +287,21 @@ def hybrid_set(
     kept = float((sv[: int(rank)] ** 2).sum() / (sv**2).sum())
     if residual == "block":
         phi_s = max(float(np.abs(samples.phi).max()), 1e-300)
-        F = residual_block(z - t @ basis.T, idx, scale, n, phi_s)
+        F, G = residual_block(z - t @ basis.T, idx, scale, n, phi_s, two_sided=two_sided)
         d = len(idx)
         frame = HybridFrame(
-            idx, mean, scale, basis, t0, half, np.zeros(d), np.zeros((d, 0)), s, F, phi_s
-        )
-        return _assemble(frame, n, "block", kept)
+            idx, mean, scale, basis, t0, half, np.zeros(d), np.zeros((d, 0)), s, F, phi_s,
+            G if two_sided else None,
+        )  # fmt: skip
+        return assemble(frame, n, "block", kept)
     Q = np.linalg.svd(np.eye(len(basis)) - basis @ basis.T)[0][:, : len(basis) - int(rank)]
     c_y, L_y = residual_ellipsoid(z @ Q, method)
     c_rho, L_rho = Q @ c_y, Q @ L_y
     frame = HybridFrame(idx, mean, scale, basis, t0, half, c_rho, L_rho, s)
-    return _assemble(frame, n, method, kept)
+    return assemble(frame, n, method, kept)
 
 
-def _assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet:
+def assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet:
     """Corner models, residual directions (times σ) and check models of ``frame``."""
     f, nn, r = frame, n * n, frame.basis.shape[1]
     bits = np.array(np.meshgrid(*[[-1.0, 1.0]] * r, indexing="ij")).reshape(r, -1).T
@@ -289,14 +313,17 @@ def _assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet
     dirs_c = expand_coordinates((f.sigma * f.scale[:, None] * f.res_basis).T, f.idx, n)
     dirs = dirs_c.reshape(-1, 2, n, n)  # rows [vec η_k; vec φ_k]
     checks = list(centers)
-    if f.block is not None:  # Δ = ±[I, 0] and ±[0, I]: δη = ±σF, δφ = ±σφ_sF (F symmetric)
+    if f.block is not None:  # Δ = ±[I, 0] and ±[0, I]: δ = ±σF[I, 0]G and ±σF[0, I]G
         for sgn in (1.0, -1.0):
-            d = sgn * f.sigma * f.block
-            checks.append(error_model(center.eta + d, center.phi))
-            checks.append(error_model(center.eta, center.phi + f.phi_scale * d))
+            for rows in (f.right[:n], f.right[n:]):
+                d = sgn * f.sigma * f.block @ rows
+                checks.append(
+                    error_model(center.eta + d[:, :n], center.phi + f.phi_scale * d[:, n:])
+                )
         desc = (
             f"box in {r} principal directions ({100 * kept:.1f} % of the variance) plus a "
-            f"full-block residual [d_eta, d_phi/{f.phi_scale:.3g}] = F Delta, "
+            f"full-block residual [d_eta, d_phi/{f.phi_scale:.3g}] = F Delta"
+            f"{' G' if f.block_right is not None else ''}, "
             f"||Delta||_2 <= 1, scale {f.sigma:.4g}"
         )
         return HybridSet("hybrid", tuple(checks), desc, frame, centers, center, dirs, method, kept)
@@ -309,53 +336,3 @@ def _assemble(frame: HybridFrame, n: int, method: str, kept: float) -> HybridSet
         f"{method} ellipsoid in the {dirs.shape[0]} residual directions, scale {f.sigma:.4g}"
     )
     return HybridSet("hybrid", tuple(checks), desc, frame, centers, center, dirs, method, kept)
-
-
-def calibrate(
-    uset: HybridSet, points: np.ndarray, share: float = 0.9995, *, box_part: float = BOX_PART
-) -> HybridSet:
-    """``uset`` with its box and its residual scaled apart so that ``share`` of ``points``
-    lie inside.
-
-    ``points`` (shape (P, 2n²)) must be independent of the build samples and of the draws
-    on which the coverage is then measured. The box is scaled to the
-    1 − ``box_part``·(1 − share) quantile of the points' box gauge, then the residual radius
-    to the smallest value at which ``share`` of the points lie inside both (off-subspace
-    points count as outside). Either may shrink below the build samples' extent (the build
-    samples cross S shared states with N draws, so their box is both too small in the
-    state-driven directions and too large in the residual): what the set holds is then the
-    calibrated share, and the coverage is measured on further independent draws.
-    """
-    if not 0.0 < share < 1.0:
-        raise PolytopeError(f"share must be in (0, 1), got {share}", value=share)
-    f = uset.frame
-    z = (np.asarray(points, dtype=float)[:, f.idx] - f.mean) / f.scale
-    t = z @ f.basis
-    g_res, off = f.residual_gauge(z - t @ f.basis.T - f.res_center)
-    ok = off <= 1e-9 * (1.0 + len(f.half) + f.res_basis.shape[1])
-    gb = np.where(ok, np.max(np.abs(t - f.t0) / f.half, axis=1) / f.sigma, np.inf)
-    gr = np.where(ok, g_res / f.sigma, np.inf)
-    P = len(gb)
-    need = int(np.ceil(share * P))
-    if not 0.0 < box_part < 1.0:
-        raise PolytopeError(f"box_part must be in (0, 1), got {box_part}", value=box_part)
-    k = min(P - 1, int(np.ceil((1 - box_part * (1 - share)) * P)) - 1)
-    sb = float(np.sort(gb)[k])
-    inner = np.sort(gr[gb <= sb])
-    if len(inner) < need or not np.isfinite(inner[need - 1]):
-        raise PolytopeError("the calibration points leave the set's subspace", value=share)
-    sr = float(inner[need - 1])
-    frame = HybridFrame(
-        **{
-            **f.__dict__,
-            "half": f.half * sb * (1.0 + 1e-9),
-            "res_basis": f.res_basis * sr * (1.0 + 1e-9),
-            "block": None if f.block is None else f.block * sr * (1.0 + 1e-9),
-        }
-    )
-    out = _assemble(frame, uset.n, uset.residual_method, uset.explained)
-    desc = (
-        f"{out.description}, calibrated (box x{sb:.4g}, residual x{sr:.4g}) to hold "
-        f"{100 * share:g} % of {P} independent draws"
-    )
-    return HybridSet(**{**out.__dict__, "description": desc})

@@ -18,12 +18,21 @@ import numpy as np
 from rbctrl.polytope.affine_box import expand_coordinates
 from rbctrl.polytope.ellipsoid import MVEE_ITER, MVEE_POINTS, khachiyan
 
-__all__ = ["BLOCK_RTOL", "FLAT_RTOL", "residual_block", "residual_ellipsoid", "residual_matrices"]
+__all__ = [
+    "BLOCK_RTOL",
+    "FLAT_RTOL",
+    "SHAPE_ITER",
+    "residual_block",
+    "residual_ellipsoid",
+    "residual_matrices",
+]
 
 #: Variance (relative to the largest) below which a residual direction is dropped.
 FLAT_RTOL = 1e-18
 #: Floor of the full block's second moment (relative to its largest eigenvalue).
 BLOCK_RTOL = 1e-9
+#: Alternations of the two-sided shape (Dutilleul 1999's flip-flop; 8 settle it to ~1e-3).
+SHAPE_ITER = 8
 
 
 def residual_matrices(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
@@ -34,20 +43,42 @@ def residual_matrices(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
     return np.concatenate([eta, phi], axis=2)
 
 
-def residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
-    """F = ρ_max M^{1/2} (symmetric root), M the second moment E[δδᵀ] of the residual
-    matrices δ = [δη, δφ/φ_s], ρ_max the largest ‖M^{-1/2}δ‖₂: every row of ``rho`` then
-    has δ = FΔ with ‖Δ‖₂ ≤ 1."""
-    d = residual_matrices(rho, idx, scale, n, phi_scale)
-    flat = d.transpose(1, 0, 2).reshape(n, -1)  # Σ_k δ_k δ_kᵀ = flat flatᵀ
-    lam, V = np.linalg.eigh(flat @ flat.T / max(len(d), 1))
+def _sym_root(M: np.ndarray, power: float) -> np.ndarray:
+    """M^power of a symmetric M ⪰ 0, eigenvalues floored at BLOCK_RTOL·λ_max."""
+    lam, V = np.linalg.eigh(0.5 * (M + M.T))
     lam = np.maximum(lam, BLOCK_RTOL * max(float(lam[-1]), 1e-300))
-    root = (V * np.sqrt(lam)) @ V.T
-    # ‖M^{-1/2}δ‖₂² = λ_max(XXᵀ), X = M^{-1/2}δ: an n×n eigenvalue per residual, not an SVD.
-    X = ((V / np.sqrt(lam)) @ V.T) @ d
+    return (V * lam**power) @ V.T
+
+
+def residual_block(
+    rho, idx, scale, n: int, phi_scale: float, *, two_sided: bool = True
+) -> tuple[np.ndarray, np.ndarray]:
+    """(F, G) with every row of ``rho`` as δ = FΔG, ‖Δ‖₂ ≤ 1 (δ = [δη, δφ/φ_s], n×2n).
+
+    The shape is the matrix-normal fit of the residual matrices, Cov(vec δ) ≈ R ⊗ L
+    (L = E[δR⁻¹δᵀ]/2n, R = E[δᵀL⁻¹δ]/n, alternated :data:`SHAPE_ITER` times from R = I:
+    the flip-flop of Dutilleul 1999), F = ρ_max L^{1/2}, G = R^{1/2} (‖G‖₂ = 1), ρ_max the
+    largest ‖L^{-1/2}δR^{-1/2}‖₂ over the rows. A left shape alone (``two_sided=False``,
+    G = I, L the second moment E[δδᵀ]) bounds every column of δ alike: large where the
+    residual's φ or η columns are small. The spectral norm is taken as the largest
+    eigenvalue of the n×n XXᵀ, not an SVD.
+    """
+    d = residual_matrices(rho, idx, scale, n, phi_scale)
+    P = max(len(d), 1)
+    L = np.einsum("kij,klj->il", d, d) / P
+    R = np.eye(2 * n)
+    for _ in range(SHAPE_ITER if two_sided else 0):
+        R_inv = _sym_root(R, -1.0)
+        L = np.einsum("kij,jm,klm->il", d, R_inv, d, optimize=True) / (2 * n * P)
+        L_inv = _sym_root(L, -1.0)
+        R = np.einsum("kji,jm,kml->il", d, L_inv, d, optimize=True) / (n * P)
+        R = R / max(float(np.linalg.eigvalsh(R)[-1]), 1e-300)
+    L_inv_half = _sym_root(L, -0.5)
+    R_inv_half = _sym_root(R, -0.5)
+    X = L_inv_half @ d @ R_inv_half
     top = np.linalg.eigvalsh(X @ X.transpose(0, 2, 1))[:, -1] if len(X) else np.zeros(1)
-    radius = float(np.sqrt(max(float(top.max()), 0.0)))
-    return root * max(radius, 1e-300)
+    radius = max(float(np.sqrt(max(float(top.max()), 0.0))), 1e-300)
+    return _sym_root(L, 0.5) * radius, _sym_root(R, 0.5)
 
 
 def residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:

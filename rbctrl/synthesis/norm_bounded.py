@@ -124,7 +124,9 @@ def build_norm_bounded(uset, region, C, D, s_w: float, multipliers: int | str = 
     # A full block FΔ commutes with scalars only: one multiplier (F, w's scale φ_s/s_w).
     n_eps = 1 if block is not None else {1: 1, 2: 2, "full": 0}[multipliers]
     if block is not None:
-        block = (np.asarray(block[0], dtype=float), float(block[1]) / s_w)
+        right = getattr(uset, "block_right", None)
+        right = np.eye(N) if right is None else np.asarray(right, dtype=float)
+        block = (np.asarray(block[0], dtype=float), float(block[1]) / s_w, right)
     stack = None
     if n_eps == 0:  # [N_1 ... N_r] permuted so that H(I_r ⊗ S)Hᵀ = L(S ⊗ I_r)Lᵀ
         Nk = np.concatenate([eta_k, phi_k], axis=2)  # (r, n, 2n)
@@ -156,7 +158,7 @@ def _eps_name(stem: str, i: int, c: int) -> str:
 def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack, block) -> None:
     """The H∞ block "hinf[c]" and the region blocks "region{j}[c]" of centre c (its own
     (B₀, B₁₀), the shared residual H with its own multipliers). ``block``: (F, φ_s/s_w)
-    of a full-block residual [δη, δφ/s_w] = FΔ·diag(I, (φ_s/s_w)I), or None."""
+    of a full-block residual [δη, δφ/s_w] = FΔG·diag(I, (φ_s/s_w)I), with G, or None."""
     n = v.n
     N, p = 2 * n, C.shape[0]
     A, B0, B10 = v.A, v.B, v.B1 / s_w
@@ -174,7 +176,7 @@ def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack
     if n_eps == 0:  # D-scaling S ≻ 0 of the repeated block ξ ⊗ I_2n (h: the scale of stack)
         h = max(float(np.sqrt(np.linalg.norm(G_eta + G_phi, 2))), 1e-300)
         groups = [(None, h, h, _eps_name("S", 0, c), np.hstack([Eu, Ee]))]
-    elif block is not None:  # E = h·diag(I, (φ_s/s_w)I) [u; w], H = [0; F/h]
+    elif block is not None:  # E = h·G·diag(I, (φ_s/s_w)I) [u; w], H = [0; F/h]
         h = max(float(np.linalg.norm(block[0], 2)), 1e-300)
         groups = [(block[0] / h, h, h * block[1], _eps_name("eps", 0, c), np.hstack([Eu, Ee]))]
     elif n_eps == 1:
@@ -191,11 +193,15 @@ def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack
         ]
     hu = groups[0][1]
     hw = groups[-1][2]
-    f0 = Ex @ B10 @ Ew.T + hw * Ee @ Ew.T
+    eu_rows, ew_rows = Eu, Ee
+    if block is not None and n_eps == 1:  # the e rows: h·(G[:, :n]u + (φ_s/s_w)G[:, n:]w)
+        Ev = np.hstack([Eu, Ee])
+        eu_rows, ew_rows = Ev @ block[2][:, :n], Ev @ block[2][:, n:]
+    f0 = Ex @ B10 @ Ew.T + hw * ew_rows @ Ew.T
     f0 = f0 + f0.T - Ew @ Ew.T
     terms = [
         ("W", Ex @ A + Ez @ C, Ex, 1),
-        ("Z", -Ex @ B0 - Ez @ D - hu * Eu, Ex, 1),
+        ("Z", -Ex @ B0 - Ez @ D - hu * eu_rows, Ex, 1),
         ("mu", -0.5 * Ez, Ez, p),
     ]
     for F, _, _, var, Ev in groups:
@@ -217,7 +223,8 @@ def _add_center(prog, c, v, C, D, s_w, G_eta, G_phi, n_eps, region, chars, stack
             np.zeros((1, 1)),
             [(name, -0.5 * one, one, 1)],
         )
-    Fr0 = _factor(G_eta) if block is None else block[0]  # δη = FΔ₁, ‖Δ₁‖₂ ≤ 1
+    # δη = FΔ₁, ‖Δ₁‖₂ ≤ 1 (δη = FΔG[:, :n] = FΔ₁‖G[:, :n]‖₂ for a two-sided block)
+    Fr0 = _factor(G_eta) if block is None else block[0] * np.linalg.norm(block[2][:, :n], 2)
     hr = max(float(np.linalg.norm(Fr0, 2)), 1e-300)
     Fh = low @ Fr0 / hr
     for j, (Lc, Mc) in enumerate(chars):

@@ -251,3 +251,31 @@ def test_auto_falls_back_to_the_pca_box_for_a_gain_bound():
     assert bounded.polytope.method == "pca" and len(bounded.polytope.vertices) == 16
     assert "hybrid set was tried first: InvalidInputError" in bounded.polytope.description
     assert np.linalg.norm(bounded.result.K, 2) <= 2000.0 * (1 + 1e-6)
+
+
+@pytest.mark.slow
+def test_a_set_shaped_on_independent_pairs_certifies_a_smaller_gamma():
+    """On UR5 (quick sampling, seed 0) the hybrid set shaped on independent (draw, state)
+    pairs, calibrated on the same further draws, certifies a smaller γ than the one shaped on
+    the build samples' N × S grid, and its box needs less rescaling at calibration."""
+    from rbctrl.pipeline.design import CALIBRATION_SHARE, calibration_points, shaped_hybrid
+    from rbctrl.polytope.hybrid import calibrate, hybrid_set
+    from rbctrl.synthesis.norm_bounded import synthesize_norm_bounded
+
+    unc = run_uncertainty("ur5", sampling=SamplingOptions(100, 20, seed=0))
+    pts = calibration_points(unc.robot, unc.spec, seed=0, count=20_000)
+    sets = {
+        "build": hybrid_set(unc.samples),
+        "paired": shaped_hybrid(unc.robot, unc.spec, seed=0),
+    }
+    gamma, stretch = {}, {}
+    for name, uset in sets.items():
+        cal = calibrate(uset, pts, CALIBRATION_SHARE)
+        stretch[name] = float(np.max(cal.frame.half / uset.frame.half))
+        opts = SynthesisOptions()
+        res = synthesize_norm_bounded(
+            cal, multipliers="full", region=opts.region, weights=opts.weights
+        )
+        gamma[name] = res.gamma
+    assert gamma["paired"] < gamma["build"]
+    assert stretch["paired"] < stretch["build"]

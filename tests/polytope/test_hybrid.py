@@ -7,14 +7,15 @@ import pytest
 
 from rbctrl.errors import PolytopeError
 from rbctrl.polytope.build import _points, build_polytope
-from rbctrl.polytope.hybrid import calibrate, hybrid_set
+from rbctrl.polytope.hybrid import hybrid_set
 from rbctrl.polytope.residual import residual_matrices
 
 
-@pytest.fixture(scope="module", params=["block", "ellipsoid"])
+@pytest.fixture(scope="module", params=["block", "two-sided block", "ellipsoid"])
 def rr_hybrid(rr_samples, request):
     build, _ = rr_samples
-    return hybrid_set(build, rank=2, residual=request.param)
+    residual = "ellipsoid" if request.param == "ellipsoid" else "block"
+    return hybrid_set(build, rank=2, residual=residual, two_sided="two" in request.param)
 
 
 def unit_residual(hs, rng, points) -> np.ndarray:
@@ -27,7 +28,8 @@ def unit_residual(hs, rng, points) -> np.ndarray:
     z = (points[rng.integers(len(points))][None, f.idx] - f.mean) / f.scale
     rho = z - (z @ f.basis) @ f.basis.T
     delta = np.linalg.solve(hs.block[0], residual_matrices(rho, f.idx, f.scale, 2, f.phi_scale))
-    return delta[0] / np.linalg.norm(delta[0], 2)
+    delta = np.linalg.solve(f.right, delta[0].T).T  # Δ = (σF)⁻¹δG⁻¹ (G symmetric)
+    return delta / np.linalg.norm(delta, 2)
 
 
 def test_every_build_sample_lies_inside(rr_samples, rr_hybrid):
@@ -64,20 +66,8 @@ def test_corners_are_the_box_corners_at_the_residual_centre(rr_hybrid):
     np.testing.assert_allclose(g, rr_hybrid.frame.sigma, rtol=1e-9)
 
 
-def test_calibration_holds_the_share_of_its_points(rr_samples, rr_hybrid):
-    """After calibrate(share) at least that share of the calibration points is inside (0.99
-    and 0.9999), and the 0.99 set holds fewer than 99.99 % (calibrated, not only enlarged)."""
-    _, fresh = rr_samples
-    pts = _points(fresh)
-    small, large = calibrate(rr_hybrid, pts, 0.99), calibrate(rr_hybrid, pts, 0.9999)
-    assert small.frame.contains(pts).mean() >= 0.99
-    assert large.frame.contains(pts).mean() >= 0.9999
-    assert small.frame.contains(pts).mean() < 0.9999  # calibrated, not merely enlarged
-    assert "calibrated" in large.description
-
-
 def test_bad_arguments_raise(rr_samples):
-    """An unknown residual method, rank 0, σ < 1 or a share outside (0, 1) is refused."""
+    """An unknown residual method, rank 0 or σ < 1 is refused."""
     build, _ = rr_samples
     with pytest.raises(PolytopeError):
         hybrid_set(build, method="box")
@@ -85,19 +75,16 @@ def test_bad_arguments_raise(rr_samples):
         hybrid_set(build, rank=0)
     with pytest.raises(PolytopeError):
         hybrid_set(build, sigma=0.5)
-    with pytest.raises(PolytopeError):
-        calibrate(hybrid_set(build, rank=1), _points(build), 1.0)
-    with pytest.raises(PolytopeError):
-        calibrate(hybrid_set(build, rank=1), _points(build), 0.99, box_part=1.5)
     assert build_polytope(build, "hybrid").method == "hybrid"
 
 
-def test_block_residual_holds_every_build_residual(rr_samples):
-    """For the full block, every build sample's residual matrix is FΔ with ‖Δ‖₂ ≤ 1 (the
-    gauge is the spectral norm, so a doubled residual has twice the gauge) and the frame
-    puts no point off its subspace."""
+@pytest.mark.parametrize("two_sided", [False, True])
+def test_block_residual_holds_every_build_residual(rr_samples, two_sided):
+    """For the full block, every build sample's residual matrix is FΔ (or FΔG) with
+    ‖Δ‖₂ ≤ 1 (the gauge is the spectral norm, so a doubled residual has twice the gauge)
+    and the frame puts no point off its subspace."""
     build, _ = rr_samples
-    hs = hybrid_set(build, rank=1, residual="block")
+    hs = hybrid_set(build, rank=1, residual="block", two_sided=two_sided)
     f = hs.frame
     z = (_points(build)[:, f.idx] - f.mean) / f.scale
     rho = z - (z @ f.basis) @ f.basis.T

@@ -84,13 +84,13 @@ def test_bad_arguments_raise(rr_set):
         synthesize_norm_bounded(rr_set, solver="MOSEK")
 
 
-@pytest.fixture(scope="module", params=["block", "ellipsoid"])
+@pytest.fixture(scope="module", params=["block", "two-sided block", "ellipsoid"])
 def rr_hybrid(request):
     rr = Robot.from_name("rr_planar")
     spec = load_spec(rr, locate_robot("rr_planar").uncertainty)
-    return hybrid_set(
-        sample_error_models(rr, spec, 300, 60, seed=3), rank=2, residual=request.param
-    )
+    samples = sample_error_models(rr, spec, 300, 60, seed=3)
+    residual = "ellipsoid" if request.param == "ellipsoid" else "block"
+    return hybrid_set(samples, rank=2, residual=residual, two_sided="two" in request.param)
 
 
 def unit_residual(hs, rng) -> np.ndarray:
