@@ -24,6 +24,7 @@ from scipy.special import ndtr, ndtri
 from rbctrl.core.checks import check_seed
 from rbctrl.errors import UncertaintyError
 from rbctrl.uncertainty.batch_inverse import spd_inverse as _inverse
+from rbctrl.uncertainty.lhs import latin_hypercube, stream_generator
 from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = [
@@ -114,9 +115,7 @@ def draw_parameters(
     p = len(spec.parameters)
     if p == 0:
         return np.zeros((n, 0))
-    from scipy.stats import qmc  # 1.4 s to import: only when drawing
-
-    u = qmc.LatinHypercube(d=p, seed=np.random.default_rng([check_seed(seed), 1])).random(n)
+    u = latin_hypercube(n, p, stream_generator(check_seed(seed), 1))
     if truncate is not None and (not np.isfinite(truncate) or truncate <= 0):
         raise UncertaintyError(f"truncate must be > 0, got {truncate}", value=truncate)
     own = [getattr(par, "truncate", None) for par in spec.parameters]
@@ -141,10 +140,7 @@ def draw_parameters(
 def draw_states(robot, spec: UncertaintySpec, s: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Latin-Hypercube states in the box: q (s, nq) and v (s, nv)."""
     nv = robot.nv
-    from scipy.stats import qmc
-
-    rng = np.random.default_rng([check_seed(seed), 2])
-    u = qmc.LatinHypercube(d=2 * nv, seed=rng).random(s)
+    u = latin_hypercube(s, 2 * nv, stream_generator(check_seed(seed), 2))
     lo = np.concatenate([spec.q_range[:, 0], spec.v_range[:, 0]])
     hi = np.concatenate([spec.q_range[:, 1], spec.v_range[:, 1]])
     x = lo + u * (hi - lo)
