@@ -34,7 +34,13 @@ def progress_enabled(progress: bool | None, stream=None) -> bool:
 
 
 def _tqdm():
-    """``tqdm.auto.tqdm``, imported on first use (the widget class in a notebook kernel)."""
+    """``tqdm.auto.tqdm``, imported on first use (the widget class in a notebook kernel);
+    without IPython loaded, the text bar that tqdm.auto would pick, from ``tqdm.std`` (not
+    importing asyncio for tqdm.auto's async iteration, which no bar here uses)."""
+    if "IPython" not in sys.modules:
+        from tqdm.std import tqdm as text_bar
+
+        return text_bar
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message="IProgress not found")
         from tqdm.auto import tqdm

@@ -1,4 +1,4 @@
-"""Per-link dynamic parameters, read from a (validated) URDF through yourdfpy's model.
+"""Per-link dynamic parameters, read from a (validated) URDF's ``<inertial>`` elements.
 
 Pinocchio merges every link fixed to a joint's body into one inertia. Each URDF link still
 contributes its own dynamic-parameter vector to that body, expressed in the joint frame:
@@ -20,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from rbctrl.errors import ModelError
+from rbctrl.urdf_safety.inertials import LinkInertial, read_inertials
 
 __all__ = ["LinkParameters", "link_parameters"]
 
@@ -44,14 +45,10 @@ class LinkParameters:
         return float(self.pi[0])
 
 
-def _inertia_in_link(inertial) -> pin.Inertia:
-    """A yourdfpy ``Inertial`` (origin as a homogeneous 4×4 matrix, mass, inertia about the
-    COM in the inertial frame) as a Pinocchio inertia in the link frame."""
-    origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin, dtype=float)
-    rot, xyz = origin[:3, :3], origin[:3, 3]
-    inertia_com = (
-        np.zeros((3, 3)) if inertial.inertia is None else np.asarray(inertial.inertia, float)
-    )
+def _inertia_in_link(inertial: LinkInertial) -> pin.Inertia:
+    """A link's ``<inertial>`` (pose R, t of the inertial frame, mass, inertia about the COM
+    in the inertial frame) as a Pinocchio inertia in the link frame."""
+    rot, xyz, inertia_com = inertial.rotation, inertial.com, inertial.inertia
     # Inertia about the COM expressed in the link frame, R I Rᵀ, shifted to the link origin:
     # I_o = I_c + m (|c|² 1 − c cᵀ). Built from π (pin.Inertia's constructor refuses an
     # indefinite I_c, which a locked link may have when its composite body is physical).
@@ -78,14 +75,9 @@ def link_parameters(model: pin.Model, urdf: Path | bytes) -> tuple[LinkParameter
             body inertia (a URDF construct rbctrl does not understand).
     """
     from rbctrl.urdf_safety.paths import read_untrusted_file
-    from rbctrl.urdf_safety.urdf_model import parse_urdf_model
 
     raw = urdf if isinstance(urdf, bytes) else read_untrusted_file(urdf)
-    inertials = {
-        link.name: _inertia_in_link(link.inertial)
-        for link in parse_urdf_model(raw).robot.links
-        if link.inertial is not None and link.inertial.mass is not None
-    }
+    inertials = {name: _inertia_in_link(i) for name, i in read_inertials(raw).items()}
     out = []
     total = [np.zeros(10) for _ in range(model.njoints)]
     for frame in model.frames:
