@@ -10,7 +10,8 @@ Wall and CPU time (this process, all threads; :func:`time.process_time`) are rec
 stage; "other" is the rest of the command's wall time (imports, argument parsing, loading the
 robot, printing). Work done in pool workers or forked children (the worst case and the λ
 bound beside the fresh-plant check) is counted in the wall time of the stage that waits for it
-("forked checks (wait)" for the latter), not in its CPU time. A hook whose target no longer
+("forked checks (wait)" for the latter; "plots (wait)" for the figures, drawn in forked
+children), not in its CPU time. A hook whose target no longer
 exists stops the run with its name, so that the table cannot silently lose a stage.
 """
 
@@ -54,6 +55,7 @@ HOOKS: tuple[tuple[str, str, str], ...] = (
     ("rbctrl.report.plots", "plot_disturbance_torque", "plots"),
     ("rbctrl.report.plots", "plot_monte_carlo", "plots"),
     ("rbctrl.cli.demo", "run_animate", "animation"),
+    ("rbctrl.pipeline.results_files", "PendingFigures.wait", "plots (wait)"),
     ("rbctrl.pipeline._beside", "Beside.result", "forked checks (wait)"),
     ("rbctrl.cli.demo", "write_report", "report"),
 )
@@ -67,23 +69,34 @@ JOBS: dict[str, list[str]] = {
 }
 
 
+#: Stages that keep the time of the stages called inside them (waiting for the figures
+#: goes through ``Beside.result``: it is plots' time, not the forked checks').
+ABSORBING = frozenset({"plots (wait)"})
+
+
 class _Clock:
-    """Exclusive wall / CPU time per stage: a child stage's time leaves its parent's."""
+    """Exclusive wall / CPU time per stage: a child stage's time leaves its parent's
+    (except inside an :data:`ABSORBING` stage, which keeps it)."""
 
     def __init__(self) -> None:
         self.totals: dict[str, list[float]] = {}
         self.stack: list[list[float]] = []  # [child wall, child cpu] of each open stage
+        self.open: list[str] = []  # the stages of self.stack
 
     def wrap(self, fn, stage: str):
         @functools.wraps(fn)
         def timed(*args, **kwargs):
+            if self.open and self.open[-1] in ABSORBING:
+                return fn(*args, **kwargs)
             self.stack.append([0.0, 0.0])
+            self.open.append(stage)
             w0, c0 = time.perf_counter(), time.process_time()
             try:
                 return fn(*args, **kwargs)
             finally:
                 wall, cpu = time.perf_counter() - w0, time.process_time() - c0
                 inner = self.stack.pop()
+                self.open.pop()
                 tot = self.totals.setdefault(stage, [0.0, 0.0, 0])
                 tot[0] += wall - inner[0]
                 tot[1] += cpu - inner[1]

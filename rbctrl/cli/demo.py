@@ -8,7 +8,9 @@ One pool of worker processes serves the run: while the design runs here, the wor
 the baselines' experiments (their gains do not depend on the design,
 :mod:`rbctrl.pipeline.early_runs`); then they run rbctrl's Monte Carlo plants and read the
 written design.json back with every claim re-verified (:func:`verify_design_file`) while
-this process runs rbctrl's step, circle and disturbance and draws the figures.
+this process runs rbctrl's step, circle and disturbance and writes the animation, the
+figures being drawn beside it (forked children, :class:`~rbctrl.pipeline.results_files.
+PendingFigures`).
 ``demo.json`` records the wall and CPU time of each stage (:class:`StageClock`).
 """
 
@@ -19,6 +21,7 @@ import sys
 import time
 from concurrent.futures import Executor
 from contextlib import ExitStack
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -148,7 +151,10 @@ def run_demo(
             verbose=True,
             executor=executor,
             early=early,
+            wait_figures=False,  # drawn beside this process until the report needs them
         )
+        if sim.figures is not None:
+            stack.callback(sim.figures.cancel)  # no-op once waited for
         if unc.spec.payload is not None:  # γ against the payload mass, rbctrl's K and PD
             from rbctrl.experiments.payload_sweep import payload_sweep, plot_payload_sweep
 
@@ -157,11 +163,17 @@ def run_demo(
             sweep = payload_sweep(
                 unc.robot, unc.spec, gains, gamma=res.gamma, weights=res.weights, seed=seed
             )  # the same seed as every other draw of this run
-            plot_payload_sweep(sweep, out / "figures" / "payload_sweep.png")
+            png = out / "figures" / "payload_sweep.png"
+            if sim.figures is not None:  # drawn beside this process, like the others
+                sim.figures.start(partial(_drawn, plot_payload_sweep, sweep, png))
+            else:
+                plot_payload_sweep(sweep, png)
         clock.lap("simulation")
         _say("[4/5] animation")
         anim = run_animate(out, out / "animation.html", design=sim.design)
         clock.lap("animation")
+        sim.wait_figures()
+        clock.lap("figures (wait)")
         refused = verdict.result()
         clock.lap("design file check (wait)")
     if refused is not None:
@@ -201,6 +213,11 @@ def verify_design_file(path: str, package_dirs: list[str]) -> str | None:
     except RbctrlError as exc:
         return exc.message
     return None
+
+
+def _drawn(plot, *args) -> None:
+    """``plot(*args)`` for its file only (what it returns stays in the drawing process)."""
+    plot(*args)
 
 
 def _written_design(path: Path, robot: Robot) -> LoadedDesign:

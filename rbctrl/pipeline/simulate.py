@@ -32,7 +32,7 @@ from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
 from rbctrl.pipeline.early_runs import merge
 from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
-from rbctrl.pipeline.results_files import write_figures, write_results
+from rbctrl.pipeline.results_files import PendingFigures, write_results
 
 if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are written
     from rbctrl.experiments.montecarlo import MonteCarloResult
@@ -64,13 +64,21 @@ class SimulationRun:
 
     ``seconds``: wall time [s] of this process in the experiments (``"experiments"``: step,
     circle, disturbance and the pick-up), waiting for the Monte Carlo plants
-    (``"monte_carlo_wait"``) and writing figures (``"figures"``) and files (``"files"``).
+    (``"monte_carlo_wait"``), starting and waiting for the figures (``"figures"``, drawn
+    beside this process) and writing files (``"files"``). ``figures``: the figure writers
+    still running when :func:`run_simulate` was asked not to wait (:meth:`wait_figures`).
     """
 
     design: LoadedDesign
     experiments: dict
     results: dict
     seconds: dict = field(default_factory=dict)
+    figures: PendingFigures | None = field(default=None, compare=False, repr=False)
+
+    def wait_figures(self) -> None:
+        """Return once ``figures/*.png`` are written (at once if they already are)."""
+        if self.figures is not None:
+            self.figures.wait()
 
 
 def run_simulate(
@@ -82,6 +90,7 @@ def run_simulate(
     verbose: bool = False,
     executor: Executor | None = None,
     early: EarlyRuns | None = None,
+    wait_figures: bool = True,
 ) -> SimulationRun:
     """Run the requested experiments (Figs. 3–7) for every gain of a design.
 
@@ -97,6 +106,8 @@ def run_simulate(
             start_early`, the baselines while the design ran): used when they are the
             design's gains under these options (else cancelled and run here), merged with
             the runs of the other gains.
+        wait_figures: Return once the figures are written (else they may still be drawn
+            beside this process: :meth:`SimulationRun.wait_figures`).
     """
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = check_experiment(experiment, allow_all=True)
@@ -121,6 +132,7 @@ def run_simulate(
         t = now
 
     pending = None
+    figures = PendingFigures()
     if "montecarlo" in wanted and controllers:  # first: its plants run while the rest runs
         pending = _guarded(
             "monte_carlo",
@@ -141,8 +153,8 @@ def run_simulate(
         if todo:
             bar(len(todo), len(todo))
         lap("experiments")
-        if out is not None:
-            write_figures(Path(out), robot, exps)
+        if out is not None:  # drawn beside this process while it goes on
+            figures.figures(Path(out), robot, exps)
         lap("figures")
         pickup, pickup_error = None, None
         payload = (loaded.data.get("uncertainty") or {}).get("payload")
@@ -154,22 +166,46 @@ def run_simulate(
                 pickup_error = f"pickup: could not run ({exc.message})"
         lap("experiments")
     except BaseException:
+        figures.cancel()
         if isinstance(pending, PendingMonteCarlo):
             pending.campaign.cancel()
         if early is not None:
             early.cancel()
         raise
-    if isinstance(pending, PendingMonteCarlo):
-        exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
-    elif pending is not None:
-        exps["monte_carlo"] = pending  # it could not start: the reason
-    if early is not None and "montecarlo" in wanted:
-        theirs = early.monte_carlo
-        if isinstance(theirs, PendingMonteCarlo):
-            theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
-        mine = exps.get("monte_carlo")
-        exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
-    lap("monte_carlo_wait")
+    try:
+        if isinstance(pending, PendingMonteCarlo):
+            exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
+        elif pending is not None:
+            exps["monte_carlo"] = pending  # it could not start: the reason
+        if early is not None and "montecarlo" in wanted:
+            theirs = early.monte_carlo
+            if isinstance(theirs, PendingMonteCarlo):
+                theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
+            mine = exps.get("monte_carlo")
+            exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
+        lap("monte_carlo_wait")
+        results = _finish(loaded, exps, options, out, pickup, pickup_error, figures)
+        lap("files")
+        if wait_figures:
+            figures.wait()
+    except BaseException:
+        figures.cancel()
+        raise
+    lap("figures")
+    return SimulationRun(loaded, exps, results, clock, None if wait_figures else figures)
+
+
+def _finish(
+    loaded: LoadedDesign,
+    exps: dict,
+    options: ExperimentOptions,
+    out: str | os.PathLike[str] | None,
+    pickup: PickupResult | None,
+    pickup_error: str | None,
+    figures: PendingFigures,
+) -> dict:
+    """results.json's content; with ``out``, the Monte Carlo and pick-up figures started
+    beside this process and the data files written."""
     results = _results(loaded, exps, options)
     if pickup is not None:
         results["pickup"] = pickup.to_dict()
@@ -178,15 +214,17 @@ def run_simulate(
     if out is not None:
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
         if "monte_carlo" in exps:
-            write_figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
+            figures.figures(Path(out), loaded.robot, {"monte_carlo": exps["monte_carlo"]})
         if pickup is not None:
-            from rbctrl.experiments.pickup import plot_pickup
-
-            plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
-        lap("figures")
+            figures.start(partial(_pickup_png, pickup, Path(out) / "figures" / "pickup.png"))
         write_results(Path(out), exps, {**results, "design": design_file})
-        lap("files")
-    return SimulationRun(loaded, exps, results, clock)
+    return results
+
+
+def _pickup_png(pickup: PickupResult, path: Path) -> None:
+    from rbctrl.experiments.pickup import plot_pickup
+
+    plot_pickup(pickup, path)
 
 
 def _guarded(name: str, run: Callable[[], Any]) -> Any:
