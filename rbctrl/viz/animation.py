@@ -167,7 +167,7 @@ def _page(
     shapes = robot_shapes(model, visual_model, allowed_roots)
     times, fps = _frame_times(tracks, float(fps), int(max_frames))
     window = RecorderWindow()
-    vis = window.visualizer()
+    vis = window.scene()
     anim = Animation(default_framerate=fps)
     down = _down(model)
     reach = _reach(model, visual_model, shapes, tracks, times)

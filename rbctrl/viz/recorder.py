@@ -45,6 +45,8 @@ import meshcat
 import meshcat.geometry
 import numpy as np
 import umsgpack
+from meshcat.commands import Delete, SetAnimation, SetObject, SetProperty, SetTransform
+from meshcat.path import Path
 
 from rbctrl.errors import ExportError
 from rbctrl.viz.page import replay_page
@@ -92,6 +94,35 @@ def _float32_ext(values: Any) -> umsgpack.Ext:
     return umsgpack.Ext(0x17, np.asarray(values, dtype=np.float32).ravel().tobytes())
 
 
+class SceneNode:
+    """One path of the scene tree, as :class:`meshcat.Visualizer` addresses it: ``node[
+    "a/b"]`` is the path below, and each method sends its meshcat command to the window
+    (set_object, set_transform, set_property, set_animation, delete)."""
+
+    __slots__ = ("window", "path")
+
+    def __init__(self, window: RecorderWindow, path: Path) -> None:
+        self.window, self.path = window, path
+
+    def __getitem__(self, name: str) -> SceneNode:
+        return SceneNode(self.window, self.path.append(name))
+
+    def set_object(self, geometry, material=None) -> None:
+        self.window.send(SetObject(geometry, material, self.path))
+
+    def set_transform(self, matrix=None) -> None:
+        self.window.send(SetTransform(np.eye(4) if matrix is None else matrix, self.path))
+
+    def set_property(self, key: str, value) -> None:
+        self.window.send(SetProperty(key, value, self.path))
+
+    def set_animation(self, animation, play: bool = True, repetitions: int = 1) -> None:
+        self.window.send(SetAnimation(animation, play=play, repetitions=repetitions))
+
+    def delete(self) -> None:
+        self.window.send(Delete(self.path))
+
+
 class RecorderWindow:
     """A meshcat window that records commands in memory (no server, no port, no process).
 
@@ -107,6 +138,11 @@ class RecorderWindow:
     def visualizer(self) -> meshcat.Visualizer:
         """Return a :class:`meshcat.Visualizer` that draws into this window."""
         return meshcat.Visualizer(window=self)
+
+    def scene(self) -> SceneNode:
+        """The root of the scene, drawing into this window without meshcat's live viewer
+        (:class:`SceneNode`, the part of :class:`meshcat.Visualizer` an export uses)."""
+        return SceneNode(self, Path(("meshcat",)))
 
     @property
     def n_blobs(self) -> int:
