@@ -67,7 +67,13 @@ class PendingFigures:
         self._jobs.append(beside(fn))
 
     def figures(self, out: Path, robot: Robot, exps: dict) -> None:
-        """Start :func:`write_figures` of ``exps`` (a copy: the caller may add to its dict)."""
+        """Start :func:`write_figures` of ``exps`` (a copy: the caller may add to its dict).
+
+        matplotlib is imported here first (once per process), so that every writer forked
+        from this process inherits it instead of importing it again (~0.4 s of CPU each).
+        """
+        import rbctrl.report.plots  # noqa: F401
+
         self.start(partial(write_figures, out, robot, dict(exps)))
 
     def wait(self) -> None:
