@@ -144,10 +144,18 @@ def visual_geometry(
     from rbctrl.urdf_safety.geometry import build_visual_model
 
     root = ET.fromstring(raw)  # already validated by rbctrl.urdf_safety (no DTD, no entity)
+    names = dict.fromkeys(m.get("filename") for m in root.iter("mesh"))
+    if all(n in report.meshes and n not in unusable for n in names):
+        # Every mesh checked: one build loads each once. The probe below runs the same mesh
+        # loader on the same bytes, so it refuses a mesh only if this build fails too.
+        try:
+            return build_visual_model(full, ET.tostring(root), report), ()
+        except Exception:  # noqa: BLE001 - a mesh the loader refuses: found one by one below
+            pass
     loader = coal.MeshLoader()
     reasons = dict(unusable)
     with tempfile.TemporaryDirectory(prefix="rbctrl-mesh-check-") as tmp:
-        for name in dict.fromkeys(m.get("filename") for m in root.iter("mesh")):
+        for name in names:
             checked = report.meshes.get(name)
             if checked is None or name in reasons:
                 reasons.setdefault(name, f"mesh filename {name!r}: not readable")
