@@ -69,10 +69,15 @@ class PendingFigures:
     def figures(self, out: Path, robot: Robot, exps: dict) -> None:
         """Start :func:`write_figures` of ``exps`` (a copy: the caller may add to its dict).
 
-        matplotlib is imported here first (once per process), so that every writer forked
-        from this process inherits it instead of importing it again (~0.4 s of CPU each).
+        matplotlib and Pillow's image writers are loaded here first (once per process), so
+        that every writer forked from this process inherits them instead of loading them
+        again (~0.4 s of CPU each).
         """
+        from PIL import Image
+
         import rbctrl.report.plots  # noqa: F401
+
+        Image.preinit()
 
         self.start(partial(write_figures, out, robot, dict(exps)))
 
