@@ -19,6 +19,7 @@ from __future__ import annotations
 import os
 import sys
 import time
+from collections.abc import Callable
 from concurrent.futures import Executor
 from contextlib import ExitStack
 from functools import partial
@@ -215,7 +216,7 @@ def verify_design_file(path: str, package_dirs: list[str]) -> str | None:
     return None
 
 
-def _drawn(plot, *args) -> None:
+def _drawn(plot: Callable[..., object], *args: object) -> None:
     """``plot(*args)`` for its file only (what it returns stays in the drawing process)."""
     plot(*args)
 
