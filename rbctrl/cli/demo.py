@@ -36,9 +36,10 @@ from rbctrl.experiments.options import ExperimentOptions
 from rbctrl.files.design_file import LoadedDesign, load_design, read_design_json
 from rbctrl.files.schema import check_schema
 from rbctrl.model.robot import Robot
+from rbctrl.pipeline.animate import run_animate
 from rbctrl.pipeline.design import DesignRun, run_design
 from rbctrl.pipeline.early_runs import start_early
-from rbctrl.pipeline.simulate import SimulationRun, run_animate, run_simulate
+from rbctrl.pipeline.simulate import SimulationRun, run_simulate
 from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
 from rbctrl.report.experiments import claims_section, experiments_section, pickup_section
 from rbctrl.report.html import Section, write_report

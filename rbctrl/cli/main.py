@@ -431,7 +431,7 @@ def _plants(args: argparse.Namespace) -> int:
 
 def _animate(args: argparse.Namespace) -> int:
     from rbctrl.core.io import check_output_path
-    from rbctrl.pipeline.simulate import run_animate
+    from rbctrl.pipeline.animate import run_animate
 
     check_output_path(args.out, folder=False)  # before any work
     info = run_animate(

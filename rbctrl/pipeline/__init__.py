@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 from rbctrl.core.lazy import lazy_exports
 
 if TYPE_CHECKING:
+    from rbctrl.pipeline.animate import run_animate as run_animate
     from rbctrl.pipeline.design import CALIBRATION_DRAWS as CALIBRATION_DRAWS
     from rbctrl.pipeline.design import CALIBRATION_SHARE as CALIBRATION_SHARE
     from rbctrl.pipeline.design import HYBRID_TIME_LIMIT as HYBRID_TIME_LIMIT
@@ -29,7 +30,6 @@ if TYPE_CHECKING:
     from rbctrl.pipeline.simulate import ENTRY_KEYS as ENTRY_KEYS
     from rbctrl.pipeline.simulate import EXIT_CLAIM_FAILED as EXIT_CLAIM_FAILED
     from rbctrl.pipeline.simulate import SimulationRun as SimulationRun
-    from rbctrl.pipeline.simulate import run_animate as run_animate
     from rbctrl.pipeline.simulate import run_simulate as run_simulate
     from rbctrl.pipeline.uncertainty import UncertaintyResult as UncertaintyResult
     from rbctrl.pipeline.uncertainty import fresh_seed as fresh_seed
@@ -85,7 +85,7 @@ __getattr__, __dir__ = lazy_exports(
         "fresh_seed": "uncertainty",
         "load_robot_and_spec": "uncertainty",
         "merge": "early_runs",
-        "run_animate": "simulate",
+        "run_animate": "animate",
         "run_design": "design",
         "run_one": "experiments",
         "run_simulate": "simulate",
@@ -96,6 +96,7 @@ __getattr__, __dir__ = lazy_exports(
         "write_results": "results_files",
     },
     (
+        "animate",
         "design",
         "early_runs",
         "experiments",

@@ -1,4 +1,4 @@
-"""Tests of rbctrl.pipeline.simulate: results.json, figures, reproducibility and the animation."""
+"""Tests of rbctrl.pipeline.simulate: results.json, figures and reproducibility."""
 
 from __future__ import annotations
 
@@ -8,32 +8,16 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from rbctrl.errors import DesignFileError, InvalidInputError, SimulationError
+from rbctrl.errors import InvalidInputError, SimulationError
 from rbctrl.experiments.metrics import Metrics
 from rbctrl.experiments.options import ExperimentOptions
 from rbctrl.pipeline.design import run_design
-from rbctrl.pipeline.simulate import ENTRY_KEYS, run_animate, run_simulate
+from rbctrl.pipeline.simulate import ENTRY_KEYS, run_simulate
 from rbctrl.pipeline.uncertainty import run_uncertainty
 from rbctrl.synthesis.options import SynthesisOptions
 from rbctrl.uncertainty.options import SamplingOptions
 
 QUICK = ExperimentOptions(quick=True)
-
-
-@pytest.fixture(scope="module")
-def design_path(tmp_path_factory):
-    unc = run_uncertainty("rr_planar", sampling=SamplingOptions(100, 40, seed=0))
-    path = tmp_path_factory.mktemp("runner") / "design.json"
-    run_design(unc.robot, unc=unc, synthesis=SynthesisOptions(quick=True), out=path)
-    return path
-
-
-@pytest.fixture(scope="module")
-def sim_dir(design_path):
-    out = design_path.parent / "sim"
-    opts = ExperimentOptions(plants=3, seed=1, quick=True)
-    sim = run_simulate(design_path, experiment="all", options=opts, out=out)
-    return out, sim
 
 
 def test_results_json_has_the_api_metrics(sim_dir):
@@ -104,39 +88,6 @@ def test_bad_requests(design_path, tmp_path):
         run_simulate(design_path, experiment="jump")
     with pytest.raises(InvalidInputError, match="plants"):
         ExperimentOptions(plants=1)
-    with pytest.raises(DesignFileError):
-        run_animate(tmp_path, tmp_path / "a.html")
-
-
-def test_animation_from_results(sim_dir):
-    """The circle is replayed (design found via results.json) into ≤ 3 MB of offline HTML."""
-    sim_dir = sim_dir[0]
-    out = sim_dir / "animation.html"
-    info = run_animate(sim_dir, out)
-    html = out.read_text()
-    assert info.size_bytes == out.stat().st_size <= 3_000_000
-    assert info.n_frames > 10
-    assert '<script src="http' not in html and 'href="http' not in html
-    data = np.load(sim_dir / "trajectories.npz")
-    assert data["circle/hinf/q"].shape[1] == 2
-
-
-def test_animation_of_a_loaded_design_does_not_read_it_again(sim_dir, monkeypatch):
-    """Given the design already loaded, the replay does not load (and re-verify) the design
-    file a second time, and writes the same page as the replay that reads it."""
-    import rbctrl.pipeline.simulate as simulate_module
-
-    folder, sim = sim_dir
-    loaded = sim.design  # the design run_simulate loaded
-    read_again = run_animate(folder, folder / "read.html")
-
-    def refuse(*args, **kwargs):
-        raise AssertionError("the design was loaded again")
-
-    monkeypatch.setattr(simulate_module, "load_design", refuse)
-    given = run_animate(folder, folder / "given.html", design=loaded)
-    assert given.size_bytes == read_again.size_bytes
-    assert (folder / "given.html").read_bytes() == (folder / "read.html").read_bytes()
 
 
 def test_claims_and_outcome_are_per_joint(sim_dir):
