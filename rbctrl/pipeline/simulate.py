@@ -1,4 +1,5 @@
-"""Run the paper's experiments for a design and replay them: ``simulate`` and ``animate``.
+"""Run the paper's experiments for a design: ``rbctrl simulate`` (the replay is
+:mod:`rbctrl.pipeline.animate`).
 
 A results folder holds ``results.json`` (metrics per experiment and controller, the claims
 as ratios), ``figures/*.png`` and ``trajectories.npz`` (the motion the animation replays).
@@ -8,7 +9,7 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable
 from concurrent.futures import Executor
 from dataclasses import dataclass, field, fields
 from functools import partial
@@ -20,9 +21,7 @@ import numpy as np
 from rbctrl._version import __version__
 from rbctrl.control.named import Controller
 from rbctrl.core.checks import MAX_PLANTS, check_count
-from rbctrl.core.io import read_json
-from rbctrl.core.readers import read_npz
-from rbctrl.errors import DesignFileError, RbctrlError
+from rbctrl.errors import RbctrlError
 from rbctrl.experiments.claims import claims
 from rbctrl.experiments.metrics import Metrics
 from rbctrl.experiments.montecarlo import PendingMonteCarlo
@@ -32,7 +31,7 @@ from rbctrl.experiments.summary import outcome
 from rbctrl.files.design_file import LoadedDesign, load_design
 from rbctrl.pipeline.early_runs import merge
 from rbctrl.pipeline.experiments import EXPERIMENTS, check_experiment, run_one, start_montecarlo
-from rbctrl.pipeline.results_files import write_figures, write_results
+from rbctrl.pipeline.results_files import PendingFigures, write_results
 
 if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are written
     from rbctrl.experiments.montecarlo import MonteCarloResult
@@ -40,14 +39,12 @@ if TYPE_CHECKING:  # matplotlib and meshcat load when figures or animations are 
     from rbctrl.experiments.scenarios import ExperimentResult
     from rbctrl.model.robot import Robot
     from rbctrl.pipeline.early_runs import EarlyRuns
-    from rbctrl.viz.animation import ExportInfo, Track
 
 __all__ = [
     "EXIT_CLAIM_FAILED",
     "EXPERIMENTS",
     "ENTRY_KEYS",
     "SimulationRun",
-    "run_animate",
     "run_simulate",
 ]
 
@@ -64,13 +61,21 @@ class SimulationRun:
 
     ``seconds``: wall time [s] of this process in the experiments (``"experiments"``: step,
     circle, disturbance and the pick-up), waiting for the Monte Carlo plants
-    (``"monte_carlo_wait"``) and writing figures (``"figures"``) and files (``"files"``).
+    (``"monte_carlo_wait"``), starting and waiting for the figures (``"figures"``, drawn
+    beside this process) and writing files (``"files"``). ``figures``: the figure writers
+    still running when :func:`run_simulate` was asked not to wait (:meth:`wait_figures`).
     """
 
     design: LoadedDesign
     experiments: dict
     results: dict
     seconds: dict = field(default_factory=dict)
+    figures: PendingFigures | None = field(default=None, compare=False, repr=False)
+
+    def wait_figures(self) -> None:
+        """Return once ``figures/*.png`` are written (at once if they already are)."""
+        if self.figures is not None:
+            self.figures.wait()
 
 
 def run_simulate(
@@ -82,6 +87,7 @@ def run_simulate(
     verbose: bool = False,
     executor: Executor | None = None,
     early: EarlyRuns | None = None,
+    wait_figures: bool = True,
 ) -> SimulationRun:
     """Run the requested experiments (Figs. 3–7) for every gain of a design.
 
@@ -97,6 +103,8 @@ def run_simulate(
             start_early`, the baselines while the design ran): used when they are the
             design's gains under these options (else cancelled and run here), merged with
             the runs of the other gains.
+        wait_figures: Return once the figures are written (else they may still be drawn
+            beside this process: :meth:`SimulationRun.wait_figures`).
     """
     loaded = design if isinstance(design, LoadedDesign) else load_design(design)
     wanted = check_experiment(experiment, allow_all=True)
@@ -121,6 +129,7 @@ def run_simulate(
         t = now
 
     pending = None
+    figures = PendingFigures()
     if "montecarlo" in wanted and controllers:  # first: its plants run while the rest runs
         pending = _guarded(
             "monte_carlo",
@@ -141,8 +150,8 @@ def run_simulate(
         if todo:
             bar(len(todo), len(todo))
         lap("experiments")
-        if out is not None:
-            write_figures(Path(out), robot, exps)
+        if out is not None:  # drawn beside this process while it goes on
+            figures.figures(Path(out), robot, exps)
         lap("figures")
         pickup, pickup_error = None, None
         payload = (loaded.data.get("uncertainty") or {}).get("payload")
@@ -154,22 +163,46 @@ def run_simulate(
                 pickup_error = f"pickup: could not run ({exc.message})"
         lap("experiments")
     except BaseException:
+        figures.cancel()
         if isinstance(pending, PendingMonteCarlo):
             pending.campaign.cancel()
         if early is not None:
             early.cancel()
         raise
-    if isinstance(pending, PendingMonteCarlo):
-        exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
-    elif pending is not None:
-        exps["monte_carlo"] = pending  # it could not start: the reason
-    if early is not None and "montecarlo" in wanted:
-        theirs = early.monte_carlo
-        if isinstance(theirs, PendingMonteCarlo):
-            theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
-        mine = exps.get("monte_carlo")
-        exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
-    lap("monte_carlo_wait")
+    try:
+        if isinstance(pending, PendingMonteCarlo):
+            exps["monte_carlo"] = _guarded("monte_carlo", partial(pending.result, progress=verbose))
+        elif pending is not None:
+            exps["monte_carlo"] = pending  # it could not start: the reason
+        if early is not None and "montecarlo" in wanted:
+            theirs = early.monte_carlo
+            if isinstance(theirs, PendingMonteCarlo):
+                theirs = _guarded("monte_carlo", partial(theirs.result, progress=False))
+            mine = exps.get("monte_carlo")
+            exps["monte_carlo"] = theirs if mine is None else merge(mine, theirs)
+        lap("monte_carlo_wait")
+        results = _finish(loaded, exps, options, out, pickup, pickup_error, figures)
+        lap("files")
+        if wait_figures:
+            figures.wait()
+    except BaseException:
+        figures.cancel()
+        raise
+    lap("figures")
+    return SimulationRun(loaded, exps, results, clock, None if wait_figures else figures)
+
+
+def _finish(
+    loaded: LoadedDesign,
+    exps: dict,
+    options: ExperimentOptions,
+    out: str | os.PathLike[str] | None,
+    pickup: PickupResult | None,
+    pickup_error: str | None,
+    figures: PendingFigures,
+) -> dict:
+    """results.json's content; with ``out``, the Monte Carlo and pick-up figures started
+    beside this process and the data files written."""
     results = _results(loaded, exps, options)
     if pickup is not None:
         results["pickup"] = pickup.to_dict()
@@ -178,15 +211,17 @@ def run_simulate(
     if out is not None:
         design_file = os.path.relpath(Path(loaded.path or "design.json"), Path(out))
         if "monte_carlo" in exps:
-            write_figures(Path(out), robot, {"monte_carlo": exps["monte_carlo"]})
+            figures.figures(Path(out), loaded.robot, {"monte_carlo": exps["monte_carlo"]})
         if pickup is not None:
-            from rbctrl.experiments.pickup import plot_pickup
-
-            plot_pickup(pickup, Path(out) / "figures" / "pickup.png")
-        lap("figures")
+            figures.start(partial(_pickup_png, pickup, Path(out) / "figures" / "pickup.png"))
         write_results(Path(out), exps, {**results, "design": design_file})
-        lap("files")
-    return SimulationRun(loaded, exps, results, clock)
+    return results
+
+
+def _pickup_png(pickup: PickupResult, path: Path) -> None:
+    from rbctrl.experiments.pickup import plot_pickup
+
+    plot_pickup(pickup, path)
 
 
 def _guarded(name: str, run: Callable[[], Any]) -> Any:
@@ -293,105 +328,3 @@ def _results(loaded: LoadedDesign, exps: dict, options: ExperimentOptions) -> di
             divergences, verdicts, [e.not_run for e in exps.values() if getattr(e, "not_run", None)]
         ),
     }
-
-
-def run_animate(
-    results_dir: str | os.PathLike[str],
-    out: str | os.PathLike[str],
-    *,
-    design: str | os.PathLike[str] | LoadedDesign | None = None,
-    experiment: str | None = None,
-    fps: float = 30.0,
-    package_dirs: Sequence[str | os.PathLike[str]] | None = None,
-) -> ExportInfo:
-    """Replay a results folder as one offline HTML file (H∞ solid, baselines ghosted).
-
-    The circle is shown with its reference path when it was simulated, else the first
-    experiment found; Monte Carlo plants become translucent ghosts of the step.
-    ``package_dirs`` allows package folders given explicitly (as ``--package-dir``) when
-    the design records them (:func:`rbctrl.files.design_file.load_design`). ``design`` may
-    be the design already loaded (as :func:`run_simulate` returns it): it is not read and
-    re-verified a second time.
-    """
-    from rbctrl.viz.animation import Track, export_animation
-
-    folder = Path(results_dir)
-    results = read_json(folder / "results.json", what="results file")
-    name = results.get("design", "design.json")
-    if not isinstance(name, str) or not 0 < len(name) <= 4096 or not name.isprintable():
-        raise DesignFileError(f"{folder / 'results.json'}: 'design' must name the design file")
-    if isinstance(design, LoadedDesign):
-        loaded = design
-    else:
-        design_path = Path(design) if design else folder / name
-        if not design_path.is_file():
-            raise DesignFileError(
-                f"no design.json beside {folder} (pass design=...)", value=str(design_path)
-            )
-        loaded = load_design(design_path, package_dirs=package_dirs)
-    data = read_npz(folder / "trajectories.npz", what="trajectories")  # sizes capped first
-    keys = set(data)
-    robot = loaded.robot
-    if experiment == "montecarlo":
-        tracks, ref, exp = _monte_carlo_tracks(robot, loaded, data, keys), None, "montecarlo"
-    else:
-        order = [experiment] if experiment else ["circle", "step", "disturbance"]
-        present = [c for c in loaded.gains if any(f"{e}/{c}/q" in keys for e in order)]
-        lead = "hinf" if "hinf" in present else next(iter(present), "hinf")
-        found = next((e for e in order if f"{e}/{lead}/q" in keys), None)
-        if found is None:
-            raise DesignFileError(f"{folder} holds no replayable experiment", value=sorted(keys))
-        exp = found
-        tracks = [
-            Track(
-                ctrl,
-                data[f"{exp}/{ctrl}/q"],
-                data[f"{exp}/{ctrl}/t"],
-                color=COLORS.get(ctrl, (0.5, 0.5, 0.5)),
-                opacity=1.0 if ctrl == "hinf" else 0.35,
-            )
-            for ctrl in loaded.gains
-            if f"{exp}/{ctrl}/q" in keys
-        ]
-        ref = None
-        if exp == "circle":
-            q_ref = data[f"circle/{lead}/q_ref"]
-            step = max(1, len(q_ref) // 400)
-            ref = np.array([robot.frame_position(q) for q in q_ref[::step]])
-    return export_animation(
-        robot.model,
-        robot.visual_model,
-        tracks,
-        out,
-        fps=fps,
-        reference_path=ref,
-        title=f"rbctrl — {robot.name}: {exp} (H∞ blue, PD orange, paper green)",
-        allowed_roots=robot.mesh_files,
-    )
-
-
-def _monte_carlo_tracks(
-    robot: Robot, loaded: LoadedDesign, data: Mapping[str, np.ndarray], keys: set[str]
-) -> list[Track]:
-    """Every Monte Carlo plant as a translucent ghost, one row of robots per controller."""
-    from rbctrl.viz.animation import Track
-
-    if "monte_carlo/t" not in keys:
-        raise DesignFileError("no Monte Carlo run in these results", value=sorted(keys))
-    t = data["monte_carlo/t"]
-    reach = float(np.linalg.norm(robot.frame_position(robot.neutral()))) or 1.0
-    tracks = []
-    names = [c for c in loaded.gains if f"monte_carlo/{c}/q" in keys]
-    for row, ctrl in enumerate(names):
-        for k, q in enumerate(data[f"monte_carlo/{ctrl}/q"]):
-            tracks.append(
-                Track(
-                    f"{ctrl}-plant{k}",
-                    q,
-                    t,
-                    color=COLORS.get(ctrl, (0.5, 0.5, 0.5)),
-                    opacity=0.3,
-                    offset=(2.5 * reach * row, 0.0, 0.0),
-                )
-            )
-    return tracks
