@@ -46,30 +46,45 @@ class PlanarRR:
         normal = np.cross(self.axis1, self.axis2)
         if np.max(np.abs(rel @ normal)) > 1e-9 or np.max(np.abs(pd @ normal)) > 1e-9:
             raise InvalidInputError("the path leaves the plane of the RR arm", value=normal)
-        x, y = rel @ self.axis1, rel @ self.axis2
-        c2 = (x * x + y * y - self.l1**2 - self.l2**2) / (2 * self.l1 * self.l2)
+        basis = np.column_stack([self.axis1, self.axis2])  # (3, 2): planar coordinates
+        return self.planar_inverse(rel @ basis, pd @ basis, pdd @ basis)
+
+    def planar_inverse(self, xy, v, a):
+        """Closed-form (q, q̇, q̈) for planar tip (X, Y), (Ẋ, Ẏ), (Ẍ, Ÿ), each (N, 2).
+
+        With s₁ = sin θ₁, c₁₂ = cos(θ₁ + θ₂ + δ), ... the planar Jacobian is
+        J = [[−l₁s₁ − l₂s₁₂, −l₂s₁₂], [l₁c₁ + l₂c₁₂, l₂c₁₂]], det J = l₁l₂ sin(θ₂ + δ), and
+        q̇ = J⁻¹ṗ, q̈ = J⁻¹(p̈ − J̇q̇) are solved by the adjugate in one vectorised pass (the
+        reachable annulus, |cos(θ₂ + δ)| ≤ 1 − 1e-12, keeps |det J| ≥ 1.4e-6 l₁l₂).
+
+        Raises:
+            InvalidInputError: A point outside the reachable annulus.
+        """
+        x, y = xy[:, 0], xy[:, 1]
+        l1, l2 = self.l1, self.l2
+        c2 = (x * x + y * y - l1**2 - l2**2) / (2 * l1 * l2)
         if np.any(np.abs(c2) > 1 - 1e-12):
             raise InvalidInputError("the path leaves the reachable annulus of the RR arm")
         phi = self.elbow * np.arccos(c2)
-        t1 = np.arctan2(y, x) - np.arctan2(self.l2 * np.sin(phi), self.l1 + self.l2 * np.cos(phi))
+        t1 = np.arctan2(y, x) - np.arctan2(l2 * np.sin(phi), l1 + l2 * np.cos(phi))
         t12 = t1 + phi
         s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t12), np.cos(t12)
-        J = np.empty((p.shape[0], 2, 2))
-        J[:, 0, 0], J[:, 0, 1] = -self.l1 * s1 - self.l2 * s12, -self.l2 * s12
-        J[:, 1, 0], J[:, 1, 1] = self.l1 * c1 + self.l2 * c12, self.l2 * c12
-        v2 = np.column_stack([pd @ self.axis1, pd @ self.axis2])
-        a2 = np.column_stack([pdd @ self.axis1, pdd @ self.axis2])
-        qd = np.linalg.solve(J, v2[..., None])[..., 0]
-        w1, w12 = qd[:, 0], qd[:, 0] + qd[:, 1]
-        jdqd = np.column_stack(
-            [
-                -self.l1 * c1 * w1**2 - self.l2 * c12 * w12**2,
-                -self.l1 * s1 * w1**2 - self.l2 * s12 * w12**2,
-            ]
-        )
-        qdd = np.linalg.solve(J, (a2 - jdqd)[..., None])[..., 0]
-        q = np.column_stack([t1, phi - self.delta])
-        return q, qd, qdd
+        j01, j11 = -l2 * s12, l2 * c12
+        j00, j10 = -l1 * s1 + j01, l1 * c1 + j11
+        det = j00 * j11 - j01 * j10
+        out = np.empty((3, x.size, 2))
+        vx, vy = v[:, 0], v[:, 1]
+        w1 = (j11 * vx - j01 * vy) / det
+        w2 = (j00 * vy - j10 * vx) / det
+        out[1, :, 0], out[1, :, 1] = w1, w2
+        w12 = w1 + w2
+        w1, w12 = w1 * w1, w12 * w12
+        bx = a[:, 0] + (l1 * c1 * w1 + l2 * c12 * w12)  # p̈ − J̇q̇
+        by = a[:, 1] + (l1 * s1 * w1 + l2 * s12 * w12)
+        out[2, :, 0] = (j11 * bx - j01 * by) / det
+        out[2, :, 1] = (j00 * by - j10 * bx) / det
+        out[0, :, 0], out[0, :, 1] = t1, phi - self.delta
+        return out[0], out[1], out[2]
 
 
 def planar_rr(robot) -> PlanarRR | None:
@@ -112,6 +127,7 @@ class PlanarRRCircle:
     arm: PlanarRR
 
     def sample(self, t):
+        """(θᵈ, θ̇ᵈ, θ̈ᵈ) at times ``t`` [s] (:meth:`PlanarRR.inverse` of the circle)."""
         return self.arm.inverse(*self.circle.kinematics(t))
 
 

@@ -16,6 +16,7 @@ with s_i = sign λ_i and the check repeated (:meth:`Plant.stick_check`).
 
 from __future__ import annotations
 
+import itertools
 import struct
 
 import numpy as np
@@ -26,10 +27,6 @@ from rbctrl.simulation.loop import check_divergence
 __all__ = ["run_two_joint"]
 
 _INF = float("inf")
-
-
-def _sgn(x: float) -> float:
-    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
 
 
 def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
@@ -47,10 +44,17 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     fv0, fv1 = pl.Fv.tolist()
     fc0, fc1 = pl.Fc.tolist()
     stick, peps = pl.stick, pl.v_eps
-    # one row per tick: θᵈ, θ̇ᵈ, θ̈ᵈ, τ_d (one unpacking instead of four)
-    rows = np.concatenate([Qd, Vd, Ad, TD], axis=1).tolist()
+    # The law's reference part r = θ̈ᵈ + K_p θᵈ + K_d θ̇ᵈ for the whole grid in one product,
+    # so that a tick computes ë_cmd = r − (K_p θ_m + K_d θ̇_m); with τ_d one row per tick.
+    R = Ad + Qd @ ctrl.Kp.T + Vd @ ctrl.Kd.T
+    if TD.any():
+        it = iter(np.concatenate([R, TD], axis=1).ravel().tolist())
+        rows = zip(it, it, it, it)
+    else:  # no disturbance: τ − 0.0 is τ exactly
+        it, zero = iter(R.ravel().tolist()), itertools.repeat(0.0)
+        rows = zip(it, it, zero, zero)
     NXl = None if NX is None else NX.tolist()
-    N = len(rows) - 1
+    N = Qd.shape[0] - 1
     subs = range(sub)
     h = dt / sub
     h2, h6 = 0.5 * h, h / 6.0
@@ -66,7 +70,7 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     start = (q0, q1, v0, v1)
     out: list = []  # per tick (τ_k, θ_k+1, θ̇_k+1): one append of one tuple
     put_row = out.append
-    for k in range(N + 1):
+    for k, (r0, r1, d0, d1) in enumerate(rows):
         if NXl is None:
             qm0 = q0
             qm1 = q1
@@ -78,13 +82,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
             qm1 = q1 + n1
             vm0 = v0 + n2
             vm1 = v1 + n3
-        qd0, qd1, vd0, vd1, ad0, ad1, d0, d1 = rows[k]
-        e0 = qd0 - qm0
-        e1 = qd1 - qm1
-        f0 = vd0 - vm0
-        f1 = vd1 - vm1
-        c0 = ad0 + ((k00 * e0 + k01 * e1) + (k02 * f0 + k03 * f1))
-        c1 = ad1 + ((k10 * e0 + k11 * e1) + (k12 * f0 + k13 * f1))
+        c0 = r0 - ((k00 * qm0 + k01 * qm1) + (k02 * vm0 + k03 * vm1))
+        c1 = r1 - ((k10 * qm0 + k11 * qm1) + (k12 * vm0 + k13 * vm1))
         put(buf, 0, qm0, qm1, vm0, vm1, c0, c1)
         t0, t1 = rnea(mh, dh, X, W, T).tolist()
         x0 = vm0 if abs(vm0) > ceps else c0
@@ -129,11 +128,11 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                     if x0 >= x1:
                         if x0 <= 0.0:
                             break
-                        h0, g0 = False, _sgn(l0)
+                        h0, g0 = False, (1.0 if l0 > 0.0 else (-1.0 if l0 < 0.0 else 0.0))
                     else:
                         if x1 <= 0.0:
                             break
-                        h1, g1 = False, _sgn(l1)
+                        h1, g1 = False, (1.0 if l1 > 0.0 else (-1.0 if l1 < 0.0 else 0.0))
                     if not (h0 or h1):
                         break
                 if h0 and h1:
@@ -203,8 +202,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
         if k % 64 == 63 and not (abs(v0) <= max_speed and abs(v1) <= max_speed):
             check_divergence(k + 1, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
     check_divergence(N, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
-    ticks = np.array(out, dtype=np.float64).reshape(-1, 6)
-    Q = np.concatenate([[start[:2]], ticks[:, 2:4]])
-    V = np.concatenate([[start[2:]], ticks[:, 4:6]])
-    TAU = np.concatenate([ticks[:, 0:2], [(t0, t1)]])
+    ticks = np.fromiter(itertools.chain.from_iterable(out), np.float64, 6 * N).reshape(N, 6)
+    Q, V, TAU = np.empty((N + 1, 2)), np.empty((N + 1, 2)), np.empty((N + 1, 2))
+    Q[0], V[0], TAU[N] = start[:2], start[2:], (t0, t1)
+    Q[1:], V[1:], TAU[:N] = ticks[:, 2:4], ticks[:, 4:6], ticks[:, 0:2]
     return Q, V, TAU
