@@ -26,7 +26,7 @@ from rbctrl.simulation.loop import check_divergence
 
 __all__ = ["run_two_joint"]
 
-_INF = float("inf")
+NINF = -float("inf")
 
 
 def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
@@ -40,10 +40,13 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     fvh0, fvh1 = hat.viscous.tolist()
     fch0, fch1 = hat.coulomb.tolist()
     lim0, lim1 = hat.effort_limit.tolist()
+    nfch0, nfch1, zfch0, zfch1 = -fch0, -fch1, 0.0 * fch0, 0.0 * fch1
     sat, ceps = ctrl.saturate, ctrl.v_eps
+    nceps = -ceps
     fv0, fv1 = pl.Fv.tolist()
     fc0, fc1 = pl.Fc.tolist()
     stick, peps = pl.stick, pl.v_eps
+    npeps = -peps
     # The law's reference part r = θ̈ᵈ + K_p θᵈ + K_d θ̇ᵈ for the whole grid in one product,
     # so that a tick computes ë_cmd = r − (K_p θ_m + K_d θ̇_m); with τ_d one row per tick.
     R = Ad + Qd @ ctrl.Kp.T + Vd @ ctrl.Kd.T
@@ -61,7 +64,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     # θ, θ̇ and the third argument of a Pinocchio call are views of one buffer, filled by a
     # single struct.pack_into (six numpy item assignments cost three times as much).
     buf = bytearray(48)
-    X, W, T = (np.frombuffer(buf, dtype=np.float64, count=2, offset=16 * i) for i in range(3))
+    XWT = np.frombuffer(buf, dtype=np.float64)  # no closure over buf (a cell costs per use)
+    X, W, T = XWT[0:2], XWT[2:4], XWT[4:6]
     put = struct.Struct("6d").pack_into
     put2 = struct.Struct("2d").pack_into  # the third argument alone (offset 32)
     Z = np.zeros(2)
@@ -86,10 +90,19 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
         c1 = r1 - ((k10 * qm0 + k11 * qm1) + (k12 * vm0 + k13 * vm1))
         put(buf, 0, qm0, qm1, vm0, vm1, c0, c1)
         t0, t1 = rnea(mh, dh, X, W, T).tolist()
-        x0 = vm0 if abs(vm0) > ceps else c0
-        x1 = vm1 if abs(vm1) > ceps else c1
-        t0 += fvh0 * vm0 + (fch0 if x0 > 0.0 else (-fch0 if x0 < 0.0 else 0.0 * fch0))
-        t1 += fvh1 * vm1 + (fch1 if x1 > 0.0 else (-fch1 if x1 < 0.0 else 0.0 * fch1))
+        # f̂ = F_v θ̇ + F_c sgn: the sign of θ̇ outside the band |θ̇| ≤ ε, of ë_cmd inside it
+        if vm0 > ceps:
+            t0 += fvh0 * vm0 + fch0
+        elif vm0 < nceps:
+            t0 += fvh0 * vm0 + nfch0
+        else:
+            t0 += fvh0 * vm0 + (fch0 if c0 > 0.0 else (nfch0 if c0 < 0.0 else zfch0))
+        if vm1 > ceps:
+            t1 += fvh1 * vm1 + fch1
+        elif vm1 < nceps:
+            t1 += fvh1 * vm1 + nfch1
+        else:
+            t1 += fvh1 * vm1 + (fch1 if c1 > 0.0 else (nfch1 if c1 < 0.0 else zfch1))
         if sat:
             t0 = min(max(t0, -lim0), lim0)
             t1 = min(max(t1, -lim1), lim1)
@@ -97,10 +110,9 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
             break
         n0, n1 = t0 - d0, t1 - d1
         for _ in subs:
-            held = -1  # the joint held during this step: -1 none, 0 or 1, 2 both
-            h0 = abs(v0) <= peps
-            h1 = abs(v1) <= peps
-            if stick and (h0 or h1):
+            if stick and (npeps <= v0 <= peps or npeps <= v1 <= peps):
+                h0 = npeps <= v0 <= peps  # |θ̇| ≤ ε without a call to abs
+                h1 = npeps <= v1 <= peps
                 # Static-friction check (Plant.stick_check): candidates stopped and held.
                 if h0:
                     v0, g0 = 0.0, 0.0
@@ -123,8 +135,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                             put2(buf, 32, (((n0 - fv0 * v0) - fc0 * g0) - b0) / M.item(0, 0), 0.0)
                         l0, l1 = rnea(m, d, X, W, T).tolist()
                     l0, l1 = n0 - l0, n1 - l1
-                    x0 = abs(l0) - fc0 if h0 else -_INF
-                    x1 = abs(l1) - fc1 if h1 else -_INF
+                    x0 = abs(l0) - fc0 if h0 else NINF
+                    x1 = abs(l1) - fc1 if h1 else NINF
                     if x0 >= x1:
                         if x0 <= 0.0:
                             break
@@ -137,42 +149,42 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                         break
                 if h0 and h1:
                     continue  # both held: θ and θ̇ = 0 stay
-                held = 0 if h0 else (1 if h1 else -1)
+                if h0 or h1:
+                    held = 0 if h0 else 1
+                    # RK4 of the free joint j, the other held (Plant.constrained_step).
+                    j = 1 - held
+                    fvj, fcj, gj = (fv0, fc0, g0) if j == 0 else (fv1, fc1, g1)
+                    nj = n0 if j == 0 else n1
+                    qj, vj = (q0, v0) if j == 0 else (q1, v1)
+                    X[held] = q0 if held == 0 else q1
+                    W[held] = 0.0
+                    X[j], W[j] = qj, vj
+                    M = crba(m, d, X)
+                    aj = (((nj - fvj * vj) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
+                    x, w = qj + h2 * vj, vj + h2 * aj
+                    X[j], W[j] = x, w
+                    M = crba(m, d, X)
+                    bj = (((nj - fvj * w) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
+                    y, z = qj + h2 * w, vj + h2 * bj
+                    X[j], W[j] = y, z
+                    M = crba(m, d, X)
+                    cj = (((nj - fvj * z) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
+                    x, r = qj + h * z, vj + h * cj
+                    X[j], W[j] = x, r
+                    M = crba(m, d, X)
+                    pj = (((nj - fvj * r) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
+                    qj += h6 * (((vj + 2.0 * w) + 2.0 * z) + r)
+                    vj += h6 * (((aj + 2.0 * bj) + 2.0 * cj) + pj)
+                    if vj * gj < 0.0:
+                        vj = 0.0
+                    if j == 0:
+                        q0, v0, v1 = qj, vj, 0.0
+                    else:
+                        q1, v1, v0 = qj, vj, 0.0
+                    continue
             else:
                 g0 = 1.0 if v0 > 0.0 else (-1.0 if v0 < 0.0 else 0.0)
                 g1 = 1.0 if v1 > 0.0 else (-1.0 if v1 < 0.0 else 0.0)
-            if held >= 0:
-                # RK4 of the free joint j, the other held (Plant.constrained_step).
-                j = 1 - held
-                fvj, fcj, gj = (fv0, fc0, g0) if j == 0 else (fv1, fc1, g1)
-                nj = n0 if j == 0 else n1
-                qj, vj = (q0, v0) if j == 0 else (q1, v1)
-                X[held] = q0 if held == 0 else q1
-                W[held] = 0.0
-                X[j], W[j] = qj, vj
-                M = crba(m, d, X)
-                aj = (((nj - fvj * vj) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
-                x, w = qj + h2 * vj, vj + h2 * aj
-                X[j], W[j] = x, w
-                M = crba(m, d, X)
-                bj = (((nj - fvj * w) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
-                y, z = qj + h2 * w, vj + h2 * bj
-                X[j], W[j] = y, z
-                M = crba(m, d, X)
-                cj = (((nj - fvj * z) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
-                x, r = qj + h * z, vj + h * cj
-                X[j], W[j] = x, r
-                M = crba(m, d, X)
-                pj = (((nj - fvj * r) - fcj * gj) - rnea(m, d, X, W, Z).item(j)) / M.item(j, j)
-                qj += h6 * (((vj + 2.0 * w) + 2.0 * z) + r)
-                vj += h6 * (((aj + 2.0 * bj) + 2.0 * cj) + pj)
-                if vj * gj < 0.0:
-                    vj = 0.0
-                if j == 0:
-                    q0, v0, v1 = qj, vj, 0.0
-                else:
-                    q1, v1, v0 = qj, vj, 0.0
-                continue
             u0, u1 = n0 - fc0 * g0, n1 - fc1 * g1
             put(buf, 0, q0, q1, v0, v1, u0 - fv0 * v0, u1 - fv1 * v1)
             # the stage's θ goes straight into the buffer; θ̇ is kept for the final sum
