@@ -62,13 +62,17 @@ class PlanarRR:
         """
         x, y = xy[:, 0], xy[:, 1]
         l1, l2 = self.l1, self.l2
-        c2 = (x * x + y * y - l1**2 - l2**2) / (2 * l1 * l2)
+        rho2 = x * x + y * y
+        c2 = (rho2 - l1**2 - l2**2) / (2 * l1 * l2)
         if np.any(np.abs(c2) > 1 - 1e-12):
             raise InvalidInputError("the path leaves the reachable annulus of the RR arm")
         phi = self.elbow * np.arccos(c2)
-        t1 = np.arctan2(y, x) - np.arctan2(l2 * np.sin(phi), l1 + l2 * np.cos(phi))
-        t12 = t1 + phi
-        s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t12), np.cos(t12)
+        s2 = self.elbow * np.sqrt((1.0 - c2) * (1.0 + c2))  # sin φ without cancellation
+        A, B = l1 + l2 * c2, l2 * s2  # the tip in the frame of link 1: ρ² = A² + B²
+        t1 = np.arctan2(y, x) - np.arctan2(B, A)
+        # cos θ₁, sin θ₁ by the angle difference, then θ₁ + φ by the angle sum (no more trig)
+        c1, s1 = (x * A + y * B) / rho2, (y * A - x * B) / rho2
+        c12, s12 = c1 * c2 - s1 * s2, s1 * c2 + c1 * s2
         j01, j11 = -l2 * s12, l2 * c12
         j00, j10 = -l1 * s1 + j01, l1 * c1 + j11
         det = j00 * j11 - j01 * j10

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from rbctrl.simulation.inverse_kinematics import circle_trajectory, planar_rr
@@ -27,6 +28,26 @@ def test_rr_closed_form_circle_matches_forward_kinematics(rr):
     err = max(np.linalg.norm(rr.frame_position(a) - b) for a, b in zip(q, p))
     assert err < 1e-9
     _fd_consistent(t, q, qd, qdd, 1e-4)
+
+
+@pytest.mark.parametrize("elbow", [1.0, -1.0])
+def test_rr_closed_form_rates_solve_pinocchios_jacobian(rr, elbow):
+    """On both elbow branches the closed-form θ̇ᵈ, θ̈ᵈ satisfy J θ̇ᵈ = ṗ and J θ̈ᵈ + J̇ θ̇ᵈ = p̈ with
+    J, J̇ from Pinocchio's frame Jacobian and its time variation, to 1e-11."""
+    from dataclasses import replace
+
+    arm = replace(planar_rr(rr), elbow=elbow)
+    circle = Circle(arm.origin + 0.3 * arm.axis1, arm.axis1, arm.axis2, 0.12, 1.5, phase=0.4)
+    t = np.linspace(0, 1.5, 61)
+    q, qd, qdd = arm.inverse(*circle.kinematics(t))
+    _, pd, pdd = circle.kinematics(t)
+    m, d, frame = rr.model, rr.model.createData(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+    for k in range(t.size):
+        J = pin.computeFrameJacobian(m, d, q[k], rr.tip_id, frame)[:3]
+        pin.computeJointJacobiansTimeVariation(m, d, q[k], qd[k])
+        Jdot = pin.getFrameJacobianTimeVariation(m, d, rr.tip_id, frame)[:3]
+        np.testing.assert_allclose(J @ qd[k], pd[k], rtol=0, atol=1e-11)
+        np.testing.assert_allclose(J @ qdd[k] + Jdot @ qd[k], pdd[k], rtol=0, atol=1e-11)
 
 
 def test_clik_circle_on_ur5(ur5):
