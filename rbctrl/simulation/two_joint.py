@@ -72,9 +72,9 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     q0, q1 = q.tolist()
     v0, v1 = v.tolist()
     start = (q0, q1, v0, v1)
-    # per tick τ_k, θ_k+1, θ̇_k+1 appended as six floats: floats are not tracked by the garbage
-    # collector, so 10⁴ ticks trigger no collection (a list of tuples triggers ~10)
-    out: list[float] = []
+    # per tick τ_k, θ_k+1, θ̇_k+1 packed into one preallocated buffer (no Python object kept per
+    # tick, so no garbage collection either; numpy reads the buffer without a copy)
+    out = bytearray(48 * N)
     for k, (r0, r1, d0, d1) in enumerate(rows):
         if NXl is None:
             qm0 = q0
@@ -211,11 +211,11 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                     v0 = 0.0
                 if v1 * g1 < 0.0:
                     v1 = 0.0
-        out += (t0, t1, q0, q1, v0, v1)
+        put(out, 48 * k, t0, t1, q0, q1, v0, v1)
         if k % 64 == 63 and not (abs(v0) <= max_speed and abs(v1) <= max_speed):
             check_divergence(k + 1, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
     check_divergence(N, dt, np.array([q0, q1]), np.array([v0, v1]), max_speed)
-    ticks = np.fromiter(out, np.float64, 6 * N).reshape(N, 6)
+    ticks = np.frombuffer(out, np.float64).reshape(N, 6)
     Q, V, TAU = np.empty((N + 1, 2)), np.empty((N + 1, 2)), np.empty((N + 1, 2))
     Q[0], V[0], TAU[N] = start[:2], start[2:], (t0, t1)
     Q[1:], V[1:], TAU[:N] = ticks[:, 2:4], ticks[:, 4:6], ticks[:, 0:2]
