@@ -1,10 +1,13 @@
 """The control loop of :func:`rbctrl.simulation.loop.run_generic` unrolled in floats for n = 2.
 
 Same law, same plant (:class:`~rbctrl.simulation.plant.Plant`: RK4, frozen Coulomb signs,
-the stick-slip check) and the same order of floating-point operations, so the numbers equal
-the numpy reference's to rounding. Small numpy arrays cost about a microsecond per operation,
-more than Pinocchio's ABA of a two-joint arm; here every quantity is a Python float and the
-only arrays are the three buffers handed to Pinocchio.
+the stick-slip check) and the same floating-point operations in the same order, except the
+law's reference part r = θ̈ᵈ + K_p θᵈ + K_d θ̇ᵈ, taken for the whole time grid in one product
+(ë_cmd = r − (K_p θ_m + K_d θ̇_m) per tick): the numbers equal the numpy reference's to
+rounding (1e-12 in the tests). Small numpy arrays cost about a microsecond per operation, more
+than Pinocchio's ABA of a two-joint arm; here every quantity is a Python float and the only
+arrays are the three buffers handed to Pinocchio and the output buffer. What is left per tick
+(five Pinocchio calls on a free step) is the RK4 and law arithmetic, about 480 bytecodes.
 
 The static-friction check of the plant for two joints. The candidates (|θ̇_i| ≤ v_eps) are
 stopped and held; the torque static friction must supply is λ = τ − τ_d − RNEA(θ, θ̇, a)
@@ -26,7 +29,7 @@ from rbctrl.simulation.loop import check_divergence
 
 __all__ = ["run_two_joint"]
 
-NINF = -float("inf")
+_NINF = -float("inf")
 
 
 def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
@@ -136,8 +139,8 @@ def run_two_joint(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
                             put2(buf, 32, (((n0 - fv0 * v0) - fc0 * g0) - b0) / M.item(0, 0), 0.0)
                         l0, l1 = rnea(m, d, X, W, T).tolist()
                     l0, l1 = n0 - l0, n1 - l1
-                    x0 = abs(l0) - fc0 if h0 else NINF
-                    x1 = abs(l1) - fc1 if h1 else NINF
+                    x0 = abs(l0) - fc0 if h0 else _NINF
+                    x1 = abs(l1) - fc1 if h1 else _NINF
                     if x0 >= x1:
                         if x0 <= 0.0:
                             break
