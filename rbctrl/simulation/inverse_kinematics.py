@@ -131,8 +131,36 @@ class PlanarRRCircle:
     arm: PlanarRR
 
     def sample(self, t):
-        """(θᵈ, θ̇ᵈ, θ̈ᵈ) at times ``t`` [s] (:meth:`PlanarRR.inverse` of the circle)."""
-        return self.arm.inverse(*self.circle.kinematics(t))
+        """(θᵈ, θ̇ᵈ, θ̈ᵈ) at times ``t`` [s]: :meth:`PlanarRR.planar_inverse` of the circle in
+        the arm's plane coordinates, X + iY = C + r(cos φ A₁ + sin φ A₂) with C, A₁, A₂ the
+        centre (relative to the arm's origin) and the axes projected on the arm's axes (the
+        path of ``arm.inverse(*circle.kinematics(t))`` without its (N, 3) world samples).
+
+        Raises:
+            InvalidInputError: The circle leaves the arm's plane or its reachable annulus.
+        """
+        c, arm = self.circle, self.arm
+        w = 2 * np.pi / c.period
+        phi = c.phase + w * _times(t)
+        cos, sin = np.cos(phi), np.sin(phi)
+        basis = np.column_stack([arm.axis1, arm.axis2, np.cross(arm.axis1, arm.axis2)])
+        (cx, cy, cn), (a1x, a1y, a1n), (a2x, a2y, a2n) = (
+            (c.center - arm.origin) @ basis,
+            c.axis1 @ basis,
+            c.axis2 @ basis,
+        )
+        r, rw = c.radius, c.radius * w
+        if (
+            np.max(np.abs(cn + r * (cos * a1n + sin * a2n))) > 1e-9
+            or np.max(np.abs(rw * (cos * a2n - sin * a1n))) > 1e-9
+        ):
+            raise InvalidInputError("the path leaves the plane of the RR arm", value=basis[:, 2])
+        xy, v, a = np.empty((3, phi.size, 2))
+        radx, rady = cos * a1x + sin * a2x, cos * a1y + sin * a2y
+        xy[:, 0], xy[:, 1] = cx + r * radx, cy + r * rady
+        v[:, 0], v[:, 1] = rw * (cos * a2x - sin * a1x), rw * (cos * a2y - sin * a1y)
+        a[:, 0], a[:, 1] = (-rw * w) * radx, (-rw * w) * rady
+        return arm.planar_inverse(xy, v, a)
 
 
 def _dls(J: np.ndarray, damping: float) -> np.ndarray:

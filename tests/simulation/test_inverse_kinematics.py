@@ -50,6 +50,27 @@ def test_rr_closed_form_rates_solve_pinocchios_jacobian(rr, elbow):
         np.testing.assert_allclose(J @ qdd[k] + Jdot @ qd[k], pdd[k], rtol=0, atol=1e-11)
 
 
+def test_rr_circle_sample_equals_the_world_path(rr):
+    """A circle with rotated in-plane axes sampled in the arm's plane coordinates gives the
+    joint path of PlanarRR.inverse on its world samples to 1e-12; tilted out of the plane by
+    1e-6 rad it is refused."""
+    from rbctrl.errors import InvalidInputError
+    from rbctrl.simulation.inverse_kinematics import PlanarRRCircle
+
+    arm = planar_rr(rr)
+    u, w = arm.axis1, arm.axis2
+    a1, a2 = np.cos(0.7) * u + np.sin(0.7) * w, -np.sin(0.7) * u + np.cos(0.7) * w
+    circle = Circle(arm.origin + 0.25 * u + 0.1 * w, a1, a2, 0.08, 1.3, phase=0.2)
+    t = np.linspace(0, 1.3, 401)
+    slow = arm.inverse(*circle.kinematics(t))
+    for fast, ref in zip(PlanarRRCircle(circle, arm).sample(t), slow):
+        np.testing.assert_allclose(fast, ref, rtol=0, atol=1e-12)
+    normal = np.cross(u, w)
+    tilted = Circle(circle.center, a1, np.cos(1e-6) * a2 + np.sin(1e-6) * normal, 0.08, 1.3)
+    with pytest.raises(InvalidInputError, match="plane"):
+        PlanarRRCircle(tilted, arm).sample(t)
+
+
 def test_clik_circle_on_ur5(ur5):
     """CLIK puts the UR5 tip on the circle to 1e-6 m with θ̇ᵈ, θ̈ᵈ consistent by differences."""
     assert planar_rr(ur5) is None
