@@ -18,12 +18,15 @@ both return the (N + 1)-row arrays (θ, θ̇, τ).
 
 from __future__ import annotations
 
+import operator
+import struct
+
 import numpy as np
 import pinocchio as pin
 
 from rbctrl.errors import DivergenceError
 
-__all__ = ["check_divergence", "run_generic"]
+__all__ = ["check_divergence", "run_euclidean", "run_generic"]
 
 
 def check_divergence(k, dt, q, v, max_speed):
@@ -65,3 +68,94 @@ def run_generic(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
             check_divergence(k + 1, dt, q, v, max_speed)
     check_divergence(N, dt, q, v, max_speed)
     return Q, V, TAU
+
+
+def run_euclidean(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
+    """:func:`run_generic` for arms with θ̇ = dθ/dt (nq = nv), every tick in Python floats.
+
+    For n ≈ 6 a numpy operation on an n-vector costs a microsecond, more than the operation on
+    every joint in floats, and a tick has about sixty of them. The law's reference part
+    r = θ̈ᵈ + K_p θᵈ + K_d θ̇ᵈ is taken for the whole grid in one product (ë_cmd = r − K_p θ_m −
+    K_d θ̇_m per tick: the one reassociated operation); the law's friction and saturation and
+    a plant step without stick candidates (:meth:`Plant._free
+    <rbctrl.simulation.plant.Plant>`) are the reference's IEEE operations in the same order;
+    a step with candidates is :meth:`Plant.step` itself. The numbers equal the reference's
+    to rounding (1e-10 in the tests).
+    """
+    N = Qd.shape[0] - 1
+    n = v.size
+    rows = (Ad + Qd @ ctrl.Kp.T + Vd @ ctrl.Kd.T).tolist()
+    TDl = TD.tolist()
+    NXl = None if NX is None else NX.tolist()
+    KP, KD = np.array(ctrl.Kp).tolist(), np.array(ctrl.Kd).tolist()
+    hat = ctrl.robot
+    mh, dh = hat.model, hat.model.createData()
+    fvh, fch = hat.viscous.tolist(), hat.coulomb.tolist()
+    lim, sat, ceps = hat.effort_limit.tolist(), ctrl.saturate, ctrl.v_eps
+    h = dt / sub
+    h2, h6 = 0.5 * h, h / 6.0
+    m, d, stick, eps = pl.m, pl.d, pl.stick, pl.v_eps
+    aba, rnea, mul = pin.aba, pin.rnea, operator.mul
+    Fv, Fc = pl.Fv.tolist(), pl.Fc.tolist()
+    buf = bytearray(24 * n)  # θ, θ̇ and the third argument of a call: one pack fills all
+    XWT = np.frombuffer(buf, dtype=np.float64)
+    X, W, T = XWT[:n], XWT[n : 2 * n], XWT[2 * n :]
+    put = struct.Struct(f"{3 * n}d").pack_into
+    out = bytearray(24 * n * N)  # per tick τ_k, θ_k+1, θ̇_k+1
+    ql, vl = q.tolist(), v.tolist()
+    for k, r in enumerate(rows):
+        if NXl is None:
+            qm, vm = ql, vl
+        else:
+            qm = [x + y for x, y in zip(ql, NXl[k][:n])]
+            vm = [x + y for x, y in zip(vl, NXl[k][n:])]
+        a = [c - (sum(map(mul, kp, qm)) + sum(map(mul, kd, vm))) for c, kp, kd in zip(r, KP, KD)]
+        put(buf, 0, *qm, *vm, *a)
+        tau = rnea(mh, dh, X, W, T).tolist()
+        tau = [t + (fv * x + fc * (_sgn(x) if (x > ceps or x < -ceps) else _sgn(c)))
+               for t, fv, fc, x, c in zip(tau, fvh, fch, vm, a)]  # fmt: skip
+        if sat:
+            tau = [min(max(t, -e), e) for t, e in zip(tau, lim)]
+        if k == N:
+            break
+        net = [t - y for t, y in zip(tau, TDl[k])]
+        for _ in range(sub):
+            if stick and any(-eps <= x <= eps for x in vl):
+                qa, va = pl.step(np.array(ql), np.array(vl), np.array(net), h)
+                ql, vl = qa.tolist(), va.tolist()
+                continue
+            g = [_sgn(x) for x in vl]
+            u = [y - c * s for y, c, s in zip(net, Fc, g)]
+            put(buf, 0, *ql, *vl, *[y - f * x for y, f, x in zip(u, Fv, vl)])
+            a1 = aba(m, d, X, W, T).tolist()
+            v2 = [x + h2 * y for x, y in zip(vl, a1)]
+            put(buf, 0, *[x + h2 * y for x, y in zip(ql, vl)], *v2,
+                *[y - f * x for y, f, x in zip(u, Fv, v2)])  # fmt: skip
+            a2 = aba(m, d, X, W, T).tolist()
+            v3 = [x + h2 * y for x, y in zip(vl, a2)]
+            put(buf, 0, *[x + h2 * y for x, y in zip(ql, v2)], *v3,
+                *[y - f * x for y, f, x in zip(u, Fv, v3)])  # fmt: skip
+            a3 = aba(m, d, X, W, T).tolist()
+            v4 = [x + h * y for x, y in zip(vl, a3)]
+            put(buf, 0, *[x + h * y for x, y in zip(ql, v3)], *v4,
+                *[y - f * x for y, f, x in zip(u, Fv, v4)])  # fmt: skip
+            a4 = aba(m, d, X, W, T).tolist()
+            ql = [x + h6 * (((a + 2.0 * b) + 2.0 * c) + e)
+                  for x, a, b, c, e in zip(ql, vl, v2, v3, v4)]  # fmt: skip
+            vl = [x + h6 * (((a + 2.0 * b) + 2.0 * c) + e)
+                  for x, a, b, c, e in zip(vl, a1, a2, a3, a4)]  # fmt: skip
+            if stick:
+                vl = [0.0 if x * s < 0.0 else x for x, s in zip(vl, g)]
+        put(out, 24 * n * k, *tau, *ql, *vl)
+        if k % 64 == 63 and not all(-max_speed <= x <= max_speed for x in vl):
+            check_divergence(k + 1, dt, np.array(ql), np.array(vl), max_speed)
+    check_divergence(N, dt, np.array(ql), np.array(vl), max_speed)
+    ticks = np.frombuffer(out, np.float64).reshape(N, 3 * n)
+    Q, V, TAU = np.empty((N + 1, n)), np.empty((N + 1, n)), np.empty((N + 1, n))
+    Q[0], V[0], TAU[N] = q, v, tau
+    Q[1:], V[1:], TAU[:N] = ticks[:, n : 2 * n], ticks[:, 2 * n :], ticks[:, :n]
+    return Q, V, TAU
+
+
+def _sgn(x: float) -> float:
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)

@@ -29,7 +29,7 @@ from rbctrl.control.controller import V_EPS, ComputedTorque
 from rbctrl.control.named import Controller
 from rbctrl.core.checks import as_vector, finite_scalar
 from rbctrl.errors import InvalidInputError, SimulationError
-from rbctrl.simulation.loop import run_generic
+from rbctrl.simulation.loop import run_euclidean, run_generic
 from rbctrl.simulation.plant import Plant, auto_substeps
 from rbctrl.simulation.two_joint import run_two_joint
 
@@ -161,7 +161,8 @@ def simulate(
         friction: ``"stick_slip"`` or ``"sign"`` (see module docstring).
         v_eps: Stiction velocity band of the plant [rad/s].
         max_speed: |θ̇| above this [rad/s] (or non-finite state) raises DivergenceError.
-        fast: Use the unrolled scalar loop for two-joint arms (same numbers, faster).
+        fast: Use the float loops (unrolled for two joints, the plant's free RK4 per joint
+            for any arm with nq = nv): the same numbers, faster.
 
     Raises:
         SimulationError: Bad horizon/period, oversized request, mismatched robots.
@@ -225,6 +226,8 @@ def simulate(
     args = (pl, controller, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed)
     if fast and nq == nv == 2:
         Q, V, TAU = run_two_joint(*args)
+    elif fast and nq == nv:
+        Q, V, TAU = run_euclidean(*args)
     else:
         Q, V, TAU = run_generic(*args)
     if nq == nv:
