@@ -18,7 +18,6 @@ both return the (N + 1)-row arrays (θ, θ̇, τ).
 
 from __future__ import annotations
 
-import operator
 import struct
 
 import numpy as np
@@ -74,7 +73,8 @@ def run_euclidean(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     """:func:`run_generic` for arms with θ̇ = dθ/dt (nq = nv), every tick in Python floats.
 
     For n ≈ 6 a numpy operation on an n-vector costs a microsecond, more than the operation on
-    every joint in floats, and a tick has about sixty of them. The law's reference part
+    every joint in floats, and a tick has about sixty of them (the gain product K [θ_m; θ̇_m]
+    stays one numpy call: n² products in floats cost more). The law's reference part
     r = θ̈ᵈ + K_p θᵈ + K_d θ̇ᵈ is taken for the whole grid in one product (ë_cmd = r − K_p θ_m −
     K_d θ̇_m per tick: the one reassociated operation); the law's friction and saturation and
     a plant step without stick candidates (:meth:`Plant._free
@@ -87,7 +87,7 @@ def run_euclidean(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     rows = (Ad + Qd @ ctrl.Kp.T + Vd @ ctrl.Kd.T).tolist()
     TDl = TD.tolist()
     NXl = None if NX is None else NX.tolist()
-    KP, KD = np.array(ctrl.Kp).tolist(), np.array(ctrl.Kd).tolist()
+    K = np.array(ctrl.K)
     hat = ctrl.robot
     mh, dh = hat.model, hat.model.createData()
     fvh, fch = hat.viscous.tolist(), hat.coulomb.tolist()
@@ -95,7 +95,7 @@ def run_euclidean(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
     h = dt / sub
     h2, h6 = 0.5 * h, h / 6.0
     m, d, stick, eps = pl.m, pl.d, pl.stick, pl.v_eps
-    aba, rnea, mul = pin.aba, pin.rnea, operator.mul
+    aba, rnea = pin.aba, pin.rnea
     Fv, Fc = pl.Fv.tolist(), pl.Fc.tolist()
     buf = bytearray(24 * n)  # θ, θ̇ and the third argument of a call: one pack fills all
     XWT = np.frombuffer(buf, dtype=np.float64)
@@ -109,7 +109,7 @@ def run_euclidean(pl, ctrl, q, v, Qd, Vd, Ad, TD, NX, dt, sub, max_speed):
         else:
             qm = [x + y for x, y in zip(ql, NXl[k][:n])]
             vm = [x + y for x, y in zip(vl, NXl[k][n:])]
-        a = [c - (sum(map(mul, kp, qm)) + sum(map(mul, kd, vm))) for c, kp, kd in zip(r, KP, KD)]
+        a = [c - y for c, y in zip(r, K.dot(qm + vm).tolist())]  # one gemv: K [θ_m; θ̇_m]
         put(buf, 0, *qm, *vm, *a)
         tau = rnea(mh, dh, X, W, T).tolist()
         tau = [t + (fv * x + fc * (_sgn(x) if (x > ceps or x < -ceps) else _sgn(c)))
