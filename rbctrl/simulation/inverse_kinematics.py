@@ -46,30 +46,49 @@ class PlanarRR:
         normal = np.cross(self.axis1, self.axis2)
         if np.max(np.abs(rel @ normal)) > 1e-9 or np.max(np.abs(pd @ normal)) > 1e-9:
             raise InvalidInputError("the path leaves the plane of the RR arm", value=normal)
-        x, y = rel @ self.axis1, rel @ self.axis2
-        c2 = (x * x + y * y - self.l1**2 - self.l2**2) / (2 * self.l1 * self.l2)
+        basis = np.column_stack([self.axis1, self.axis2])  # (3, 2): planar coordinates
+        return self.planar_inverse(rel @ basis, pd @ basis, pdd @ basis)
+
+    def planar_inverse(self, xy, v, a):
+        """Closed-form (q, q̇, q̈) for planar tip (X, Y), (Ẋ, Ẏ), (Ẍ, Ÿ), each (N, 2).
+
+        With s₁ = sin θ₁, c₁₂ = cos(θ₁ + θ₂ + δ), ... the planar Jacobian is
+        J = [[−l₁s₁ − l₂s₁₂, −l₂s₁₂], [l₁c₁ + l₂c₁₂, l₂c₁₂]], det J = l₁l₂ sin(θ₂ + δ), and
+        q̇ = J⁻¹ṗ, q̈ = J⁻¹(p̈ − J̇q̇) are solved by the adjugate in one vectorised pass (the
+        reachable annulus, |cos(θ₂ + δ)| ≤ 1 − 1e-12, keeps |det J| ≥ 1.4e-6 l₁l₂).
+
+        Raises:
+            InvalidInputError: A point outside the reachable annulus.
+        """
+        x, y = xy[:, 0], xy[:, 1]
+        l1, l2 = self.l1, self.l2
+        rho2 = x * x + y * y
+        c2 = (rho2 - l1**2 - l2**2) / (2 * l1 * l2)
         if np.any(np.abs(c2) > 1 - 1e-12):
             raise InvalidInputError("the path leaves the reachable annulus of the RR arm")
         phi = self.elbow * np.arccos(c2)
-        t1 = np.arctan2(y, x) - np.arctan2(self.l2 * np.sin(phi), self.l1 + self.l2 * np.cos(phi))
-        t12 = t1 + phi
-        s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t12), np.cos(t12)
-        J = np.empty((p.shape[0], 2, 2))
-        J[:, 0, 0], J[:, 0, 1] = -self.l1 * s1 - self.l2 * s12, -self.l2 * s12
-        J[:, 1, 0], J[:, 1, 1] = self.l1 * c1 + self.l2 * c12, self.l2 * c12
-        v2 = np.column_stack([pd @ self.axis1, pd @ self.axis2])
-        a2 = np.column_stack([pdd @ self.axis1, pdd @ self.axis2])
-        qd = np.linalg.solve(J, v2[..., None])[..., 0]
-        w1, w12 = qd[:, 0], qd[:, 0] + qd[:, 1]
-        jdqd = np.column_stack(
-            [
-                -self.l1 * c1 * w1**2 - self.l2 * c12 * w12**2,
-                -self.l1 * s1 * w1**2 - self.l2 * s12 * w12**2,
-            ]
-        )
-        qdd = np.linalg.solve(J, (a2 - jdqd)[..., None])[..., 0]
-        q = np.column_stack([t1, phi - self.delta])
-        return q, qd, qdd
+        s2 = self.elbow * np.sqrt((1.0 - c2) * (1.0 + c2))  # sin φ without cancellation
+        A, B = l1 + l2 * c2, l2 * s2  # the tip in the frame of link 1: ρ² = A² + B²
+        t1 = np.arctan2(y, x) - np.arctan2(B, A)
+        # cos θ₁, sin θ₁ by the angle difference, then θ₁ + φ by the angle sum (no more trig)
+        c1, s1 = (x * A + y * B) / rho2, (y * A - x * B) / rho2
+        c12, s12 = c1 * c2 - s1 * s2, s1 * c2 + c1 * s2
+        j01, j11 = -l2 * s12, l2 * c12
+        j00, j10 = -l1 * s1 + j01, l1 * c1 + j11
+        det = j00 * j11 - j01 * j10
+        out = np.empty((3, x.size, 2))
+        vx, vy = v[:, 0], v[:, 1]
+        w1 = (j11 * vx - j01 * vy) / det
+        w2 = (j00 * vy - j10 * vx) / det
+        out[1, :, 0], out[1, :, 1] = w1, w2
+        w12 = w1 + w2
+        w1, w12 = w1 * w1, w12 * w12
+        bx = a[:, 0] + (l1 * c1 * w1 + l2 * c12 * w12)  # p̈ − J̇q̇
+        by = a[:, 1] + (l1 * s1 * w1 + l2 * s12 * w12)
+        out[2, :, 0] = (j11 * bx - j01 * by) / det
+        out[2, :, 1] = (j00 * by - j10 * bx) / det
+        out[0, :, 0], out[0, :, 1] = t1, phi - self.delta
+        return out[0], out[1], out[2]
 
 
 def planar_rr(robot) -> PlanarRR | None:
@@ -112,7 +131,36 @@ class PlanarRRCircle:
     arm: PlanarRR
 
     def sample(self, t):
-        return self.arm.inverse(*self.circle.kinematics(t))
+        """(θᵈ, θ̇ᵈ, θ̈ᵈ) at times ``t`` [s]: :meth:`PlanarRR.planar_inverse` of the circle in
+        the arm's plane coordinates, X + iY = C + r(cos φ A₁ + sin φ A₂) with C, A₁, A₂ the
+        centre (relative to the arm's origin) and the axes projected on the arm's axes (the
+        path of ``arm.inverse(*circle.kinematics(t))`` without its (N, 3) world samples).
+
+        Raises:
+            InvalidInputError: The circle leaves the arm's plane or its reachable annulus.
+        """
+        c, arm = self.circle, self.arm
+        w = 2 * np.pi / c.period
+        phi = c.phase + w * _times(t)
+        cos, sin = np.cos(phi), np.sin(phi)
+        basis = np.column_stack([arm.axis1, arm.axis2, np.cross(arm.axis1, arm.axis2)])
+        (cx, cy, cn), (a1x, a1y, a1n), (a2x, a2y, a2n) = (
+            (c.center - arm.origin) @ basis,
+            c.axis1 @ basis,
+            c.axis2 @ basis,
+        )
+        r, rw = c.radius, c.radius * w
+        if (
+            np.max(np.abs(cn + r * (cos * a1n + sin * a2n))) > 1e-9
+            or np.max(np.abs(rw * (cos * a2n - sin * a1n))) > 1e-9
+        ):
+            raise InvalidInputError("the path leaves the plane of the RR arm", value=basis[:, 2])
+        xy, v, a = np.empty((3, phi.size, 2))
+        radx, rady = cos * a1x + sin * a2x, cos * a1y + sin * a2y
+        xy[:, 0], xy[:, 1] = cx + r * radx, cy + r * rady
+        v[:, 0], v[:, 1] = rw * (cos * a2x - sin * a1x), rw * (cos * a2y - sin * a1y)
+        a[:, 0], a[:, 1] = (-rw * w) * radx, (-rw * w) * rady
+        return arm.planar_inverse(xy, v, a)
 
 
 def _dls(J: np.ndarray, damping: float) -> np.ndarray:
