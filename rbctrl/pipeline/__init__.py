@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from rbctrl.pipeline.experiments import check_experiment as check_experiment
     from rbctrl.pipeline.experiments import run_one as run_one
     from rbctrl.pipeline.experiments import start_montecarlo as start_montecarlo
+    from rbctrl.pipeline.results_files import PendingFigures as PendingFigures
     from rbctrl.pipeline.results_files import write_figures as write_figures
     from rbctrl.pipeline.results_files import write_results as write_results
     from rbctrl.pipeline.simulate import ENTRY_KEYS as ENTRY_KEYS
@@ -47,6 +48,7 @@ __all__ = [
     "EarlyRuns",
     "HYBRID_TIME_LIMIT",
     "N_CERTIFY",
+    "PendingFigures",
     "QUICK_CUTS",
     "SHAPE_DRAWS",
     "SimulationRun",
@@ -79,6 +81,7 @@ __getattr__, __dir__ = lazy_exports(
         "EarlyRuns": "early_runs",
         "HYBRID_TIME_LIMIT": "design",
         "N_CERTIFY": "design",
+        "PendingFigures": "results_files",
         "QUICK_CUTS": "design",
         "SHAPE_DRAWS": "design",
         "SimulationRun": "simulate",

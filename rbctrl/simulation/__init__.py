@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from rbctrl.simulation.inverse_kinematics import clik as clik
     from rbctrl.simulation.inverse_kinematics import planar_rr as planar_rr
     from rbctrl.simulation.loop import check_divergence as check_divergence
+    from rbctrl.simulation.loop import run_euclidean as run_euclidean
     from rbctrl.simulation.loop import run_generic as run_generic
     from rbctrl.simulation.plant import MAX_SUBSTEPS as MAX_SUBSTEPS
     from rbctrl.simulation.plant import RK4_REAL_LIMIT as RK4_REAL_LIMIT
@@ -55,6 +56,7 @@ __all__ = [
     "circle_trajectory",
     "clik",
     "planar_rr",
+    "run_euclidean",
     "run_generic",
     "run_two_joint",
     "simulate",
@@ -83,6 +85,7 @@ __getattr__, __dir__ = lazy_exports(
         "circle_trajectory": "inverse_kinematics",
         "clik": "inverse_kinematics",
         "planar_rr": "inverse_kinematics",
+        "run_euclidean": "loop",
         "run_generic": "loop",
         "run_two_joint": "two_joint",
         "simulate": "simulator",

@@ -27,6 +27,8 @@ if TYPE_CHECKING:
     )
     from rbctrl.uncertainty.inertia_sampling import sample_body_parameters as sample_body_parameters
     from rbctrl.uncertainty.inertia_sampling import split_parameters as split_parameters
+    from rbctrl.uncertainty.lhs import latin_hypercube as latin_hypercube
+    from rbctrl.uncertainty.lhs import stream_generator as stream_generator
     from rbctrl.uncertainty.options import DEFAULT_SAMPLING as DEFAULT_SAMPLING
     from rbctrl.uncertainty.options import QUICK_SAMPLING as QUICK_SAMPLING
     from rbctrl.uncertainty.options import SamplingOptions as SamplingOptions
@@ -93,6 +95,7 @@ __all__ = [
     "fresh_seed",
     "is_number",
     "is_physically_consistent",
+    "latin_hypercube",
     "link_dynamics",
     "load_spec",
     "make_payload",
@@ -114,6 +117,7 @@ __all__ = [
     "spatial_inertias",
     "spd_inverse",
     "split_parameters",
+    "stream_generator",
 ]
 
 __getattr__, __dir__ = lazy_exports(
@@ -145,6 +149,7 @@ __getattr__, __dir__ = lazy_exports(
         "fresh_seed": "options",
         "is_number": "spec_types",
         "is_physically_consistent": "inertia_sampling",
+        "latin_hypercube": "lhs",
         "link_dynamics": "sampling",
         "load_spec": "spec",
         "make_payload": "payload",
@@ -166,11 +171,13 @@ __getattr__, __dir__ = lazy_exports(
         "spatial_inertias": "paired",
         "spd_inverse": "batch_inverse",
         "split_parameters": "inertia_sampling",
+        "stream_generator": "lhs",
     },
     (
         "batch_inverse",
         "body_sampling",
         "inertia_sampling",
+        "lhs",
         "options",
         "paired",
         "parameter",

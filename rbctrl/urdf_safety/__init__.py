@@ -25,6 +25,9 @@ if TYPE_CHECKING:
     from rbctrl.urdf_safety.gltf import MAX_SCENE_DEPTH as MAX_SCENE_DEPTH
     from rbctrl.urdf_safety.gltf import checked_gltf as checked_gltf
     from rbctrl.urdf_safety.gltf import scene_weight as scene_weight
+    from rbctrl.urdf_safety.inertials import LinkInertial as LinkInertial
+    from rbctrl.urdf_safety.inertials import read_inertials as read_inertials
+    from rbctrl.urdf_safety.inertials import rpy_matrix as rpy_matrix
     from rbctrl.urdf_safety.lexical import MAX_ATTRIBUTES_PER_ELEMENT as MAX_ATTRIBUTES_PER_ELEMENT
     from rbctrl.urdf_safety.lexical import MAX_XML_ATTRIBUTES as MAX_XML_ATTRIBUTES
     from rbctrl.urdf_safety.lexical import check_attributes as check_attributes
@@ -72,6 +75,7 @@ __all__ = [
     "INERTIA_RTOL",
     "JointInfo",
     "LFS_POINTER_PREFIX",
+    "LinkInertial",
     "LinkInfo",
     "MAX_ATTRIBUTES_PER_ELEMENT",
     "MAX_DRAWN_BYTES",
@@ -109,12 +113,14 @@ __all__ = [
     "number_attr",
     "parse_number",
     "parse_urdf_model",
+    "read_inertials",
     "read_meshes",
     "read_untrusted_file",
     "require_ascii",
     "require_nonneg",
     "resolve_link_meshes",
     "resolve_mesh_path",
+    "rpy_matrix",
     "scene_weight",
     "urdf_model_bytes",
     "validate_urdf",
@@ -131,6 +137,7 @@ __getattr__, __dir__ = lazy_exports(
         "INERTIA_RTOL": "checks",
         "JointInfo": "checks",
         "LFS_POINTER_PREFIX": "paths",
+        "LinkInertial": "inertials",
         "LinkInfo": "checks",
         "MAX_ATTRIBUTES_PER_ELEMENT": "lexical",
         "MAX_DRAWN_BYTES": "meshes",
@@ -168,12 +175,14 @@ __getattr__, __dir__ = lazy_exports(
         "number_attr": "values",
         "parse_number": "values",
         "parse_urdf_model": "urdf_model",
+        "read_inertials": "inertials",
         "read_meshes": "meshes",
         "read_untrusted_file": "paths",
         "require_ascii": "values",
         "require_nonneg": "values",
         "resolve_link_meshes": "paths",
         "resolve_mesh_path": "checks",
+        "rpy_matrix": "inertials",
         "scene_weight": "gltf",
         "urdf_model_bytes": "urdf_model",
         "validate_urdf": "checks",
@@ -185,6 +194,7 @@ __getattr__, __dir__ = lazy_exports(
         "collada",
         "geometry",
         "gltf",
+        "inertials",
         "lexical",
         "meshes",
         "paths",
