@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 
 __all__ = [
+    "compile_bytecode",
     "demo_stages",
     "import_rows",
     "pytest_row",
@@ -28,6 +29,24 @@ __all__ = [
     "slowest_tests",
     "user_rows",
 ]
+
+
+def compile_bytecode() -> int:
+    """Write the bytecode of rbctrl's modules once (what ``pip install .`` does at install),
+    so that fresh processes do not compile ~150 modules at every start when the environment
+    sets ``PYTHONDONTWRITEBYTECODE`` or the package is an editable checkout; the number of
+    modules compiled (0 when all were current)."""
+    import compileall
+    import py_compile
+
+    import rbctrl
+
+    root = Path(rbctrl.__file__).resolve().parent
+    before = sum(1 for _ in root.rglob("__pycache__/*.pyc"))
+    compileall.compile_dir(
+        root, quiet=1, invalidation_mode=py_compile.PycInvalidationMode.TIMESTAMP
+    )
+    return sum(1 for _ in root.rglob("__pycache__/*.pyc")) - before
 
 
 def rbctrl_command() -> list[str]:

@@ -370,6 +370,12 @@ def markdown(
             else ""
         )
         + (f", {load[0]:.2f} at the end" if load else "")
+        + ". rbctrl's bytecode is compiled before the rows, as `pip install .` leaves it"
+        + (
+            f" ({mach['bytecode_compiled']} modules compiled for this run)"
+            if mach.get("bytecode_compiled")
+            else ""
+        )
         + ".",
         "",
         "| row | value | unit | baseline | ratio | load | peak RSS [MB] |",
@@ -596,6 +602,9 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         parser.error(f"unknown row groups {unknown}; choose from {', '.join(GROUPS)}")
     load_start = os.getloadavg() if hasattr(os, "getloadavg") else None
+    from bench_end_to_end import compile_bytecode
+
+    compiled = compile_bytecode()  # as `pip install .` leaves it: fresh processes load .pyc
     Robot.from_name("rr_planar")  # warm-up imports
     rows = measure(groups, args.quick)
     if args.tests:
@@ -613,7 +622,7 @@ def main(argv: list[str] | None = None) -> int:
         from stages import JOBS, run_job
 
         stage_data = [run_job(j) for j in JOBS]
-    mach = machine() | {"load_average_start": load_start}
+    mach = machine() | {"load_average_start": load_start, "bytecode_compiled": compiled}
     demo = None if args.no_demo else demo_numbers(args.quick)
     dep = None if args.no_demo else departures()
     if args.json:

@@ -187,6 +187,9 @@ def main(argv: list[str] | None = None) -> int:
     unknown = sorted(set(args.jobs) - set(JOBS))
     if unknown:
         parser.error(f"unknown jobs {unknown}; choose from {', '.join(JOBS)}")
+    from bench_end_to_end import compile_bytecode
+
+    compile_bytecode()  # as `pip install .` leaves it
     results = [run_job(j) for j in args.jobs or list(JOBS)]
     for data in results:
         print(f"\n{data['command']}: {data['wall_s']:.2f} s wall (load {data['load']})")

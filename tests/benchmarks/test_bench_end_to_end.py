@@ -3,7 +3,7 @@
 import sys
 
 import pytest
-from bench_end_to_end import rbctrl_command, run_child, show_command
+from bench_end_to_end import compile_bytecode, rbctrl_command, run_child, show_command
 
 
 def test_child_resources_are_its_own():
@@ -55,3 +55,19 @@ def test_a_demo_row_carries_the_stages_its_demo_json_holds(tmp_path):
     (tmp_path / "out").mkdir()
     (tmp_path / "out" / "demo.json").write_text(json.dumps({"summary": {}, "stages": stages}))
     assert demo_stages(tmp_path) == stages
+
+
+def test_bytecode_is_written_once():
+    """After compile_bytecode every rbctrl module has a bytecode file of this interpreter,
+    and a second call compiles none."""
+    import importlib.util
+    from pathlib import Path
+
+    import rbctrl
+
+    compile_bytecode()
+    root = Path(rbctrl.__file__).resolve().parent
+    missing = [
+        p for p in root.rglob("*.py") if not Path(importlib.util.cache_from_source(str(p))).exists()
+    ]
+    assert missing == [] and compile_bytecode() == 0
