@@ -8,14 +8,22 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
+from functools import partial
 
 from rbctrl.core.progress import Progress
 from rbctrl.core.threads import single_blas_thread
 from rbctrl.errors import InvalidInputError
 from rbctrl.model.catalogue import locate_robot
 from rbctrl.model.robot import Robot
+from rbctrl.pipeline._beside import beside
 from rbctrl.polytope.build import AUTO_BOX_JOINTS, Polytope, build_polytope
-from rbctrl.polytope.calibrated import calibrated_hybrid
+from rbctrl.polytope.calibrated import (
+    CALIBRATION_DRAWS,
+    calibrated_from,
+    calibrated_hybrid,
+    calibration_points,
+    shaped_hybrid,
+)
 from rbctrl.polytope.coverage import coverage
 from rbctrl.report.tables import bounds_table
 from rbctrl.uncertainty.options import DEFAULT_SAMPLING, SamplingOptions, fresh_seed
@@ -124,25 +132,41 @@ def run_uncertainty(
             value=repr(sampling),
         )
     robot, spec = load_robot_and_spec(robot, uncertainty)
-    samples = sample_error_models(
-        robot,
-        spec,
-        sampling.n_parameters,
-        sampling.n_states,
-        seed=sampling.seed,
-        progress=Progress("Monte Carlo", enabled=verbose),
-    )
-    fresh = sample_error_models(
-        robot,
-        spec,
-        *sampling.n_fresh,
-        seed=sampling.fresh_seed,
-        progress=Progress("fresh samples", enabled=verbose),
-    )
+    shaping = None
+    if robot.nv > AUTO_BOX_JOINTS:  # issue 19: the hybrid set's own draws, beside the samples
+        shaping = (
+            beside(partial(shaped_hybrid, robot, spec, seed=sampling.seed)),
+            beside(
+                partial(
+                    calibration_points, robot, spec, seed=sampling.seed,
+                    count=CALIBRATION_DRAWS["full"],
+                )
+            ),
+        )  # fmt: skip
+    try:
+        samples = sample_error_models(
+            robot,
+            spec,
+            sampling.n_parameters,
+            sampling.n_states,
+            seed=sampling.seed,
+            progress=Progress("Monte Carlo", enabled=verbose),
+        )
+        fresh = sample_error_models(
+            robot,
+            spec,
+            *sampling.n_fresh,
+            seed=sampling.fresh_seed,
+            progress=Progress("fresh samples", enabled=verbose),
+        )
+    except BaseException:
+        for job in shaping or ():
+            job.cancel()
+        raise
     cov, nv, polys = {}, {}, {}
     for method in ("paper", "auto"):
-        if method == "auto" and robot.nv > AUTO_BOX_JOINTS:  # issue 19: independent draws
-            poly = calibrated_hybrid(robot, spec, seed=sampling.seed)
+        if method == "auto" and shaping is not None:
+            poly = calibrated_from(shaping[0].result(), shaping[1].result())
         else:
             poly = build_polytope(samples, method)
             if poly.method == "hybrid":

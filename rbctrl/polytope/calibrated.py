@@ -24,6 +24,7 @@ __all__ = [
     "SHAPE_DRAWS",
     "PairedModels",
     "calibrate",
+    "calibrated_from",
     "calibrated_hybrid",
     "calibration_points",
     "shaped_hybrid",
@@ -75,7 +76,14 @@ def calibrated_hybrid(robot, spec, *, seed: int = 0, quick: bool = False) -> Hyb
     This is the set ``"auto"`` gives from three joints, and ``"hybrid"`` always."""
     uset = shaped_hybrid(robot, spec, seed=seed)
     count = CALIBRATION_DRAWS["quick" if quick else "full"]
-    out = calibrate(uset, calibration_points(robot, spec, seed=seed, count=count))
+    return calibrated_from(uset, calibration_points(robot, spec, seed=seed, count=count))
+
+
+def calibrated_from(uset: HybridSet, points: np.ndarray) -> HybridSet:
+    """The shaped set ``uset`` calibrated on ``points`` (:func:`calibration_points`), its
+    description naming both batches: the last step of :func:`calibrated_hybrid`, for a
+    caller that drew the two batches itself (e.g. beside other work)."""
+    out = calibrate(uset, points)
     desc = f"{out.description}; shaped on {SHAPE_DRAWS} further ones"
     return HybridSet(**{**out.__dict__, "description": desc, "calibrated": True})
 
