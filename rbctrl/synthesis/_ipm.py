@@ -56,9 +56,15 @@ def _tr(a: np.ndarray) -> np.ndarray:
 
 
 class _Group:
-    """Blocks with the same size and term shapes, their L_t, R_t stacked (private)."""
+    """Blocks with the same size and term shapes, their L_t, R_t stacked (private).
 
-    def __init__(self, prog, members: list[int], start: int) -> None:
+    A term's variable may differ between the members (e.g. the multipliers of each centre
+    of a hybrid set, beside the shared W̃, Z̃, μ): pairs of terms whose variables are shared
+    by every member are summed over the members in one product; the others are formed per
+    member, batched, and added at each member's coordinates.
+    """
+
+    def __init__(self, prog, members: list[int], start: int, coords: dict) -> None:
         self.members = members
         self.g = len(members)
         self.d = prog.blocks[members[0]][0].shape[0]
@@ -67,39 +73,62 @@ class _Group:
         for t, (var, _, _, q) in enumerate(prog.terms[members[0]]):
             L = np.stack([prog.terms[i][t][1] for i in members])
             R = np.stack([prog.terms[i][t][2] for i in members])
-            self.terms.append((var, L, R, q))
+            names = [prog.terms[i][t][0] for i in members]
+            offs = np.array([coords[v][0] for v in names])
+            self.terms.append((var, L, R, q, all(v == var for v in names), offs))
 
     def schur(self, G: np.ndarray, M: np.ndarray, coords: dict) -> None:
         """Add :math:`\\sum_b ⟨A_{bk}, W_b A_{bl} W_b⟩` (W_b = G_bG_bᵀ) to M in place."""
-        GL = [_tr(G) @ L for _, L, _, _ in self.terms]
-        GR = [_tr(G) @ R for _, _, R, _ in self.terms]
+        GL = [_tr(G) @ L for _, L, _, _, _, _ in self.terms]
+        GR = [_tr(G) @ R for _, _, R, _, _, _ in self.terms]
         g = self.g
-        for i, (vi, _, _, qi) in enumerate(self.terms):
+        for i, (vi, _, _, qi, shi, offi) in enumerate(self.terms):
             ri, ci = GL[i].shape[2] // qi, GR[i].shape[2] // qi
             for j in range(i, len(self.terms)):
-                vj, qj = self.terms[j][0], self.terms[j][3]
+                vj, qj, shj, offj = self.terms[j][0], self.terms[j][3], *self.terms[j][4:]
                 rj, cj = GL[j].shape[2] // qj, GR[j].shape[2] // qj
                 P1 = (_tr(GL[i]) @ GL[j]).reshape(g, ri, qi, rj, qj)
                 Q1 = (_tr(GR[j]) @ GR[i]).reshape(g, cj, qj, ci, qi)
                 P2 = (_tr(GL[i]) @ GR[j]).reshape(g, ri, qi, cj, qj)
                 Q2 = (_tr(GL[j]) @ GR[i]).reshape(g, rj, qj, ci, qi)
-                # T1[a,b,c,e] = Σ_{g,s,t} P1[g,a,s,c,t] Q1[g,e,t,b,s]
-                T1 = P1.transpose(1, 3, 0, 2, 4).reshape(ri * rj, -1) @ Q1.transpose(
+                (_, i1, i2, mi), (_, j1, j2, mj) = coords[vi], coords[vj]
+                if shi and shj:  # summed over the members
+                    # T1[a,b,c,e] = Σ_{g,s,t} P1[g,a,s,c,t] Q1[g,e,t,b,s]
+                    T1 = P1.transpose(1, 3, 0, 2, 4).reshape(ri * rj, -1) @ Q1.transpose(
+                        0, 4, 2, 3, 1
+                    ).reshape(-1, ci * cj)
+                    T1 = T1.reshape(ri, rj, ci, cj).transpose(0, 2, 1, 3)
+                    # T2[a,b,c,e] = Σ_{g,s,t} P2[g,a,s,e,t] Q2[g,c,t,b,s]
+                    T2 = P2.transpose(1, 3, 0, 2, 4).reshape(ri * cj, -1) @ Q2.transpose(
+                        0, 4, 2, 3, 1
+                    ).reshape(-1, ci * rj)
+                    T2 = T2.reshape(ri, cj, ci, rj).transpose(0, 2, 3, 1)
+                    el = 2.0 * (T1 + T2).reshape(ri * ci, rj * cj)
+                    rows = el[i1] + mi[:, None] * el[i2]
+                    blk = rows[:, j1] + rows[:, j2] * mj[None, :]
+                    oi, oj = offi[0], offj[0]
+                    M[oi : oi + len(i1), oj : oj + len(j1)] += blk
+                    if i != j:
+                        M[oj : oj + len(j1), oi : oi + len(i1)] += blk.T
+                    continue
+                # per member g: T1[g,a,b,c,e] = Σ_{s,t} P1[g,a,s,c,t] Q1[g,e,t,b,s]
+                T1 = P1.transpose(0, 1, 3, 2, 4).reshape(g, ri * rj, qi * qj) @ Q1.transpose(
                     0, 4, 2, 3, 1
-                ).reshape(-1, ci * cj)
-                T1 = T1.reshape(ri, rj, ci, cj).transpose(0, 2, 1, 3)
-                # T2[a,b,c,e] = Σ_{g,s,t} P2[g,a,s,e,t] Q2[g,c,t,b,s]
-                T2 = P2.transpose(1, 3, 0, 2, 4).reshape(ri * cj, -1) @ Q2.transpose(
+                ).reshape(g, qi * qj, ci * cj)
+                T1 = T1.reshape(g, ri, rj, ci, cj).transpose(0, 1, 3, 2, 4)
+                T2 = P2.transpose(0, 1, 3, 2, 4).reshape(g, ri * cj, qi * qj) @ Q2.transpose(
                     0, 4, 2, 3, 1
-                ).reshape(-1, ci * rj)
-                T2 = T2.reshape(ri, cj, ci, rj).transpose(0, 2, 3, 1)
-                el = 2.0 * (T1 + T2).reshape(ri * ci, rj * cj)
-                (oi, i1, i2, mi), (oj, j1, j2, mj) = coords[vi], coords[vj]
-                rows = el[i1] + mi[:, None] * el[i2]
-                blk = rows[:, j1] + rows[:, j2] * mj[None, :]
-                M[oi : oi + len(i1), oj : oj + len(j1)] += blk
+                ).reshape(g, qi * qj, ci * rj)
+                T2 = T2.reshape(g, ri, cj, ci, rj).transpose(0, 1, 3, 4, 2)
+                el = 2.0 * (T1 + T2).reshape(g, ri * ci, rj * cj)
+                rows = el[:, i1] + mi[None, :, None] * el[:, i2]
+                blk = rows[:, :, j1] + rows[:, :, j2] * mj[None, None, :]
+                r_idx = offi[:, None, None] + np.arange(len(i1))[None, :, None]
+                c_idx = offj[:, None, None] + np.arange(len(j1))[None, None, :]
+                r_idx, c_idx = np.broadcast_arrays(r_idx, c_idx)
+                np.add.at(M, (r_idx, c_idx), blk)
                 if i != j:
-                    M[oj : oj + len(j1), oi : oi + len(i1)] += blk.T
+                    np.add.at(M, (c_idx, r_idx), blk)
 
 
 def _coords(prog) -> dict:
@@ -124,18 +153,21 @@ def _max_step(V: np.ndarray, dT: np.ndarray) -> float:
     return np.inf if lam >= 0 else -1.0 / lam
 
 
-def _groups(prog) -> list[_Group]:
+def _groups(prog, coords: dict) -> list[_Group]:
+    """The blocks grouped by size and term shapes (each term's variable by its shape and
+    symmetry, not its name: see :class:`_Group`), in order of first appearance."""
     if any(t is None for t in prog.terms):
         raise ValueError("the IPM needs every block in term form (LmiProgram.add_terms)")
+    shapes = {name: (shape, sym) for name, shape, sym in prog.variables}
     keys: dict[tuple, list[int]] = {}
     for i, terms in enumerate(prog.terms):
         sig = (prog.blocks[i][0].shape[0],) + tuple(
-            (v, L.shape, R.shape, q) for v, L, R, q in terms
+            (shapes[v], L.shape, R.shape, q) for v, L, R, q in terms
         )
         keys.setdefault(sig, []).append(i)
     groups, start = [], 0
     for members in keys.values():
-        groups.append(_Group(prog, members, start))
+        groups.append(_Group(prog, members, start, coords))
         start = groups[-1].sl.stop
     return groups
 
@@ -169,8 +201,8 @@ def ipm(
     t_start = time.perf_counter()
     nx = prog.nx
     b = -np.asarray(c, dtype=float)
-    groups = _groups(prog)
     coords = _coords(prog)
+    groups = _groups(prog, coords)
     order = [i for gr in groups for i in gr.members]
     Cv = np.concatenate([-prog.blocks[i][0].ravel() for i in order])
     A = sp.hstack([sparse_rows(prog.blocks[i][1]) for i in order]).tocsr()

@@ -52,3 +52,44 @@ def test_ipm_refuses_blocks_without_terms():
     with pytest.raises(ValueError, match="add_terms"):
         _sdp.solve(prog, np.ones(1), "IPM")
     assert _sdp.solve(prog, np.ones(1), "CLARABEL").x[0] == pytest.approx(1.0, abs=1e-7)
+
+
+def _mixed_program(rng):
+    """Three blocks of one shape over a shared W (sym), Z and each its own multiplier."""
+    prog = _sdp.LmiProgram(
+        [("W", (3, 3), True), ("Z", (2, 3), False)] + [(f"e{c}", (1, 1), False) for c in range(3)]
+    )
+    d = 7
+    for c in range(3):
+        a = rng.standard_normal((d, d))
+        prog.add_terms(
+            f"b[{c}]",
+            a + a.T,
+            [
+                ("W", rng.standard_normal((d, 3)), rng.standard_normal((d, 3)), 1),
+                ("Z", rng.standard_normal((d, 2)), rng.standard_normal((d, 3)), 1),
+                (f"e{c}", rng.standard_normal((d, 2)), rng.standard_normal((d, 2)), 2),
+                (f"e{c}", rng.standard_normal((d, 1)), rng.standard_normal((d, 1)), 1),
+            ],
+        )
+    return prog
+
+
+def test_grouped_schur_equals_the_dense_sum():
+    """Blocks sharing W, Z but each with its own multiplier form one group, and its normal
+    matrix equals Σ_b ⟨F_bk, W_b F_bl W_b⟩ computed from the dense blocks."""
+    from rbctrl.synthesis import _ipm
+
+    rng = np.random.default_rng(4)
+    prog = _mixed_program(rng)
+    coords = _ipm._coords(prog)
+    groups = _ipm._groups(prog, coords)
+    assert [gr.g for gr in groups] == [3]
+    Gs = rng.standard_normal((3, 7, 7))
+    M = np.zeros((prog.nx, prog.nx))
+    groups[0].schur(Gs, M, coords)
+    dense = sum(
+        np.einsum("kij,jl,mlp,pi->km", fk, G @ G.T, fk, G @ G.T)
+        for (_, fk), G in zip(prog.blocks, Gs)
+    )
+    np.testing.assert_allclose(M, dense, rtol=1e-10, atol=1e-10 * np.abs(dense).max())
