@@ -181,13 +181,16 @@ def _closed_loops(K, eta, phi, weights):
 @dataclass(frozen=True)
 class _Decided:
     """What :func:`_decide` found per model: stable, within γ(1 + 1e-4), the lower bound
-    σ̄(G(jω)), ω ∈ {0} ∪ |λ(A_cl)| (−inf where unstable), and the exact norms computed."""
+    σ̄(G(jω)), ω ∈ {0} ∪ |λ(A_cl)| (−inf where unstable), the exact norms computed, and
+    a level every model's norm is proven below (ν(1 + 1e-7) of the worst-norm search when
+    every model is stable, else inf)."""
 
     summary: SampleCheck
     stable: np.ndarray
     within: np.ndarray
     lower: np.ndarray
     exact: dict
+    below: float = float("inf")
 
 
 def _below(K, W, eta, phi, weights, level: float) -> np.ndarray:
@@ -269,7 +272,8 @@ def _decide(K, gamma, eta, phi, weights, progress=None, chunk: int = 250, W=None
         worst_norm=float(worst),
         max_real_pole=maxre,
     )
-    return _Decided(summary, stable, within, lower, exact)
+    bound = float(worst) * (1 + 1e-7) if np.isfinite(worst) else float("inf")
+    return _Decided(summary, stable, within, lower, exact, bound)
 
 
 def independent_models(sample, robot, spec, count: int, seed: int, *, batch: int = 100):
@@ -406,6 +410,8 @@ def _screen(K, level: float, samples, weights, found: _Decided):
     for i, v in found.exact.items():  # a norm already computed decides its plant
         reach[i % N] |= v >= float(level)
     rest = np.flatnonzero(~reach)
+    if found.below <= float(level):  # every norm is proven below the level: none reaches it
+        rest = rest[:0]
     if len(rest):  # the Hamiltonian test at the level, for every state of those plants
         idx = (np.arange(S)[:, None] * N + rest[None, :]).ravel()
         Acl, B1, _, CtC = _closed_loops(K, samples.eta[idx], samples.phi[idx], weights)

@@ -87,3 +87,24 @@ def test_the_design_w_only_prunes(rr):
         plain = check_plants(res.K, gamma, s, res.weights)
         pruned = check_plants(res.K, gamma, s, res.weights, lyapunov=res.W)
         assert pruned == plain
+
+
+def test_the_proven_bound_skips_the_screen_with_the_same_answer(rr):
+    """Once every model is proven below ν(1 + 1e-7), the screen at a level above it needs no
+    Hamiltonian test, and gives the same plants, bounds and states as testing every model."""
+    import dataclasses
+
+    from rbctrl.certify import samples as smp
+
+    robot, spec, res = rr
+    s = sample_error_models(robot, spec, 40, 10, seed=12)
+    found = smp._decide(res.K, res.gamma, s.eta, s.phi, res.weights, chunk=40)
+    worst = found.summary.worst_norm
+    assert found.below == pytest.approx(worst * (1 + 1e-7), rel=1e-12)
+    slow = dataclasses.replace(found, below=np.inf)
+    for level in (0.95 * worst, 1.0000001 * worst * (1 + 1e-7), 1.2 * worst):
+        fast = smp._screen(res.K, level, s, res.weights, found)
+        ref = smp._screen(res.K, level, s, res.weights, slow)
+        for a, b in zip(fast, ref):
+            np.testing.assert_array_equal(a, b)
+    assert smp._screen(res.K, 0.95 * worst, s, res.weights, found)[0].any()
