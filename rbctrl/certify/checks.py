@@ -51,12 +51,15 @@ __all__ = [
     "POLYTOPE_COVERAGE",
     "DesignChecks",
     "SearchedChecks",
+    "coverage_draws",
     "design_coverage",
     "design_worst_case",
     "fresh_plant_check",
+    "fresh_plants",
     "run_checks",
     "search_checks",
     "set_coverage",
+    "share_inside",
 ]
 
 #: Independent (parameter draw, state) pairs on which a set's coverage is measured:
@@ -152,8 +155,25 @@ class DesignChecks:
 
 
 @single_blas_thread
+def fresh_plants(robot, spec, *, seed: int = 0, n_plants: int = DEFAULT_PLANTS):
+    """The fresh plants of :func:`fresh_plant_check`: ``n_plants`` independent parameter
+    draws × :data:`~rbctrl.certify.samples.GRID_STATES` states (they need no K, so they may
+    be drawn beside the synthesis)."""
+    return sample_error_models(
+        robot, spec, int(n_plants), GRID_STATES, seed=int(seed) + _PLANT_SEED
+    )
+
+
+@single_blas_thread
 def fresh_plant_check(
-    robot, spec, result, *, seed: int = 0, n_plants: int = DEFAULT_PLANTS, progress=None
+    robot,
+    spec,
+    result,
+    *,
+    seed: int = 0,
+    n_plants: int = DEFAULT_PLANTS,
+    progress=None,
+    samples=None,
 ) -> SampleCheck:
     """The design's gain on ``n_plants`` fresh plants, each judged at its worst state.
 
@@ -164,10 +184,10 @@ def fresh_plant_check(
     three worst) are searched further over the states
     (:func:`rbctrl.certify.state_search.state_search`).
     The default N = 299 gives ε = 0.997 % at 95 % confidence when all are within γ.
+    ``samples``: those of :func:`fresh_plants` with the same arguments, when already drawn.
     """
-    samples = sample_error_models(
-        robot, spec, int(n_plants), GRID_STATES, seed=int(seed) + _PLANT_SEED
-    )
+    if samples is None:
+        samples = fresh_plants(robot, spec, seed=seed, n_plants=n_plants)
     search = state_search(robot, spec, result.K, result.weights, samples)
     return check_plants(
         result.K,
@@ -181,6 +201,21 @@ def fresh_plant_check(
 
 
 @single_blas_thread
+def coverage_draws(robot, spec, *, seed: int = 0, count: int = 100_000) -> np.ndarray:
+    """The points p = [vec η; vec φ] of :func:`set_coverage`, shape (count, 2n²): they need
+    no set, so they may be drawn before it is built."""
+    eta, phi = paired_error_models(
+        robot, spec, int(count), int(seed) + _COVERAGE_SEED, batch=COVERAGE_BATCH
+    )
+    return np.concatenate([eta.reshape(len(eta), -1), phi.reshape(len(phi), -1)], axis=1)
+
+
+def share_inside(uset, points: np.ndarray) -> tuple[float, int]:
+    """(share of ``points`` inside ``uset`` by its exact membership test, their count)."""
+    return float(uset.frame.contains(points).mean()), len(points)
+
+
+@single_blas_thread
 def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> tuple[float, int]:
     """Share of ``count`` independent (parameter draw, state) pairs inside ``uset``.
 
@@ -188,11 +223,7 @@ def set_coverage(robot, spec, uset, *, seed: int = 0, count: int = 100_000) -> t
     :func:`rbctrl.certify.samples.independent_models` with a seed independent of the build,
     computed pair by pair (:func:`rbctrl.uncertainty.paired.paired_error_models`).
     """
-    eta, phi = paired_error_models(
-        robot, spec, int(count), int(seed) + _COVERAGE_SEED, batch=COVERAGE_BATCH
-    )
-    pts = np.concatenate([eta.reshape(len(eta), -1), phi.reshape(len(phi), -1)], axis=1)
-    return float(uset.frame.contains(pts).mean()), len(pts)
+    return share_inside(uset, coverage_draws(robot, spec, seed=seed, count=count))
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,10 @@ robot, the spec and the synthesis result, so nothing but the answer is pickled) 
 caller goes on; the child makes the same deterministic calls as one process would, so the
 answer is the same (its warnings are raised again in the caller, its exception too). Off
 Linux, on one core, or when the child dies without an answer, the call runs in the caller.
+
+A *fed* call (:func:`beside_fed`) is ``fn(get)``: it may start on what it has (e.g. the
+coverage draws, which need no set) and ``get()`` waits for the value the caller hands it
+later with :meth:`Beside.feed` (the calibrated set).
 """
 
 from __future__ import annotations
@@ -20,15 +24,15 @@ from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Generic, TypeVar
 
-__all__ = ["Beside", "beside"]
+__all__ = ["Beside", "beside", "beside_fed"]
 
 T = TypeVar("T")
 
 
-def _child(fn: Callable[[], object], conn: Connection) -> None:
+def _child(fn: Callable[[], object], conn: Connection, fed: Connection | None = None) -> None:
     with warnings.catch_warnings(record=True) as caught:  # the caller's filters, recorded
         try:
-            out: tuple = ("ok", fn())
+            out: tuple = ("ok", fn() if fed is None else fn(fed.recv))
         except BaseException as exc:  # the caller re-raises or re-runs
             out = ("error", exc)
     found = [(str(w.message), w.category, w.filename, w.lineno) for w in caught]
@@ -53,16 +57,41 @@ def _can_fork() -> bool:
 class Beside(Generic[T]):
     """Handle of :func:`beside`: :meth:`result` waits for the child (or runs ``fn``)."""
 
-    def __init__(self, fn: Callable[[], T]) -> None:
+    def __init__(self, fn: Callable[..., T], fed: bool = False) -> None:
         self._fn = fn
         self._proc = None
         self._conn = None
+        self._fed = fed
+        self._feed: Connection | None = None
+        self._value: list = []  # the fed value, for a call run in the caller
         if _can_fork():
             ctx = mp.get_context("fork")
             self._conn, send = ctx.Pipe(duplex=False)
-            self._proc = ctx.Process(target=_child, args=(fn, send), daemon=True)
+            get = None
+            if fed:
+                get, self._feed = ctx.Pipe(duplex=False)
+            self._proc = ctx.Process(target=_child, args=(fn, send, get), daemon=True)
             self._proc.start()
             send.close()
+            if get is not None:
+                get.close()
+
+    def feed(self, value: object) -> None:
+        """Hand ``value`` to a fed call (what its ``get()`` returns)."""
+        self._value[:] = [value]
+        if self._feed is not None:
+            try:
+                self._feed.send(value)
+            except (BrokenPipeError, OSError):  # the child is gone: result() runs it here
+                pass
+            finally:
+                self._feed.close()
+                self._feed = None
+
+    def _run_here(self) -> T:
+        if not self._fed:
+            return self._fn()
+        return self._fn(lambda: self._value[0])
 
     @property
     def forked(self) -> bool:
@@ -73,6 +102,9 @@ class Beside(Generic[T]):
         """Stop the child (the caller no longer needs the answer)."""
         if self._proc is not None and self._proc.is_alive():
             self._proc.terminate()
+        if self._feed is not None:
+            self._feed.close()
+            self._feed = None
         if self._proc is not None and self._conn is not None:
             self._proc.join()
             self._conn.close()
@@ -80,7 +112,7 @@ class Beside(Generic[T]):
     def result(self) -> T:
         """The call's answer; an exception of the call is raised here."""
         if self._proc is None or self._conn is None:
-            return self._fn()
+            return self._run_here()
         try:
             kind, value, found = self._conn.recv()
         except (EOFError, OSError):  # the child died without an answer: run it here
@@ -94,9 +126,15 @@ class Beside(Generic[T]):
             return value
         if kind == "error" and value is not None:
             raise value
-        return self._fn()
+        return self._run_here()
 
 
 def beside(fn: Callable[[], T]) -> Beside[T]:
     """Start ``fn()`` beside the caller (a forked child when possible)."""
     return Beside(fn)
+
+
+def beside_fed(fn: Callable[[Callable[[], object]], T]) -> Beside[T]:
+    """Start ``fn(get)`` beside the caller; ``get()`` returns what :meth:`Beside.feed` hands
+    over (waiting for it in a child). Call ``feed`` before ``result``."""
+    return Beside(fn, fed=True)

@@ -16,12 +16,16 @@ import numpy as np
 
 from rbctrl._version import __version__
 from rbctrl.certify.checks import (
+    COVERAGE_DRAWS,
     DesignChecks,
     SearchedChecks,
+    coverage_draws,
     design_coverage,
     design_worst_case,
     fresh_plant_check,
+    fresh_plants,
     run_checks,
+    share_inside,
 )
 from rbctrl.certify.lambda_bound import LambdaBound, error_sentence, lambda_bound
 from rbctrl.certify.samples import SampleCheck
@@ -33,9 +37,14 @@ from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.files.binding import portable_document, urdf_binding
 from rbctrl.files.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.model.robot import Robot
-from rbctrl.pipeline._beside import beside
-from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
-from rbctrl.polytope.build import AUTO_PCA_VERTICES, Polytope, build_polytope
+from rbctrl.pipeline._beside import Beside, beside, beside_fed
+from rbctrl.pipeline.uncertainty import (
+    UncertaintyLike,
+    UncertaintyResult,
+    load_robot_and_spec,
+    run_uncertainty,
+)
+from rbctrl.polytope.build import AUTO_BOX_JOINTS, AUTO_PCA_VERTICES, Polytope, build_polytope
 from rbctrl.polytope.coverage import coverage
 from rbctrl.polytope.hybrid import calibrate
 from rbctrl.synthesis.cutting_plane import synthesize_with_cuts
@@ -234,6 +243,48 @@ class DesignRun:
         return "\n".join(lines)
 
 
+def _inside_fed(robot, spec, seed: int, count: int, get) -> tuple[float, int]:
+    """:func:`rbctrl.certify.checks.set_coverage` of the set ``get()`` returns, its draws
+    made before that set is known (they need none)."""
+    points = coverage_draws(robot, spec, seed=seed, count=count)
+    return share_inside(get(), points)
+
+
+@dataclass
+class _Early:
+    """The draws of a hybrid set that need no set, started beside the sampling and the
+    build (private): its calibration points and its coverage (fed the calibrated set)."""
+
+    calibration: Beside | None
+    coverage: Beside
+    seed: int
+
+    def cancel(self) -> None:
+        if self.calibration is not None:
+            self.calibration.cancel()
+        self.coverage.cancel()
+
+
+def _early_draws(
+    robot, spec, seed: int, synthesis: SynthesisOptions, *, calibration: bool = True
+) -> _Early | None:
+    """Start the coverage draws of the set (and its calibration points unless not
+    ``calibration``) when it will be a hybrid one (``"hybrid"``, or ``"auto"`` beyond
+    :data:`AUTO_BOX_JOINTS` joints), else None. The draws are those the design would make
+    after the build (same seeds and counts)."""
+    method = synthesis.method
+    if not (method == "hybrid" or (method == "auto" and robot.nv > AUTO_BOX_JOINTS)):
+        return None
+    mode = "quick" if synthesis.quick else "full"
+    calib = None
+    if calibration:
+        calib = beside(
+            partial(calibration_points, robot, spec, seed=seed, count=CALIBRATION_DRAWS[mode])
+        )
+    cover = beside_fed(partial(_inside_fed, robot, spec, int(seed), COVERAGE_DRAWS[mode]))
+    return _Early(calib, cover, int(seed))
+
+
 @single_blas_thread
 def run_design(
     robot: Robot | str,
@@ -262,31 +313,61 @@ def run_design(
             f"synthesis must be SynthesisOptions, got {type(synthesis).__name__}",
             value=repr(synthesis),
         )
+    early = None
     if unc is None:
-        unc = run_uncertainty(robot, uncertainty=uncertainty, sampling=sampling, verbose=verbose)
+        if isinstance(sampling, SamplingOptions):  # the draws that need no samples first
+            robot, uncertainty = load_robot_and_spec(robot, uncertainty)
+            early = _early_draws(robot, uncertainty, sampling.seed, synthesis)
+        try:
+            unc = run_uncertainty(
+                robot, uncertainty=uncertainty, sampling=sampling, verbose=verbose
+            )
+        except BaseException:
+            if early is not None:
+                early.cancel()
+            raise
+    else:
+        # the set is built: its calibration here, its coverage draws beside it
+        early = _early_draws(unc.robot, unc.spec, unc.samples.seed, synthesis, calibration=False)
     seed = unc.samples.seed
-    method = synthesis.method
-    poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
-    poly = unc.polytopes[method] if method in unc.polytopes else None
-    cov = None if poly is None else unc.coverage[poly.method]
-    if poly is None:
-        poly = build_polytope(unc.samples, method)
-    if poly.method == "hybrid":  # scaled to hold CALIBRATION_SHARE of independent draws
-        count = CALIBRATION_DRAWS["quick" if synthesis.quick else "full"]
-        pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
-        poly, cov = calibrate(poly, pts, CALIBRATION_SHARE), None
-    if cov is None:
-        cov = coverage(poly, unc.fresh)
-    # The set's coverage (independent draws) needs no K: measured beside the synthesis.
-    n_fresh = len(unc.fresh.eta)
-    covered = beside(
-        partial(
-            design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh, seed=seed,
-            quick=synthesis.quick,
-        )
-    )  # fmt: skip
-    searches = None
+    if early is not None and early.seed != seed:  # drawn for another seed: not these
+        early.cancel()
+        early = None
+    covered = fresh = searches = None
     try:
+        method = synthesis.method
+        poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
+        poly = unc.polytopes[method] if method in unc.polytopes else None
+        cov = None if poly is None else unc.coverage[poly.method]
+        if poly is None:
+            poly = build_polytope(unc.samples, method)
+        if early is not None and poly.method != "hybrid":
+            early.cancel()
+            early = None
+        if poly.method == "hybrid":  # scaled to hold CALIBRATION_SHARE of independent draws
+            count = CALIBRATION_DRAWS["quick" if synthesis.quick else "full"]
+            if early is not None and early.calibration is not None:
+                pts = early.calibration.result()
+            else:
+                pts = calibration_points(unc.robot, unc.spec, seed=seed, count=count)
+            poly, cov = calibrate(poly, pts, CALIBRATION_SHARE), None
+        if cov is None:
+            cov = coverage(poly, unc.fresh)
+        # The set's coverage (independent draws) needs no K: measured beside the synthesis
+        # (its draws already under way for a hybrid set).
+        n_fresh = len(unc.fresh.eta)
+        if early is not None:
+            covered = early.coverage
+            covered.feed(poly)
+        else:
+            covered = beside(
+                partial(
+                    design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
+                    seed=seed, quick=synthesis.quick,
+                )
+            )  # fmt: skip
+        # The fresh plants need no K either: drawn beside the synthesis.
+        fresh = beside(partial(fresh_plants, unc.robot, unc.spec, seed=seed))
         kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
         if synthesis.bounds_gain:
             kwargs["k_bound"] = synthesis.k_bound
@@ -340,10 +421,11 @@ def run_design(
                     **kwargs,
                 )
             # The worst case and λ's bounds (issue 19 item 3: steady and, up to 3 joints, peak)
-            # beside the fresh-plant check and the baselines (2 cores).
-            searches = beside(
-                lambda: (
-                    design_worst_case(
+            # beside the fresh-plant check and the baselines, each in its own child (2 cores:
+            # the three share them).
+            searches = [
+                beside(
+                    lambda: design_worst_case(
                         unc.robot,
                         unc.spec,
                         result,
@@ -351,17 +433,19 @@ def run_design(
                         seed=seed,
                         quick=synthesis.quick,
                         progress=False,
-                    ),
-                    lambda_bound(
+                    )
+                ),
+                beside(
+                    lambda: lambda_bound(
                         unc.robot,
                         unc.spec,
                         result.K,
                         unc.samples,
                         vertices=result.vertices,
                         seed=seed,
-                    ),
-                )
-            )
+                    )
+                ),
+            ]
             # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
             check = fresh_plant_check(
                 unc.robot,
@@ -369,9 +453,10 @@ def run_design(
                 result,
                 seed=seed,
                 progress=Progress("fresh-plant check", enabled=bars, unit="state"),
+                samples=fresh.result(),
             )
             baselines = baseline_gains(unc.robot, result.vertices, result.weights)
-            worst, lam = searches.result()
+            worst, lam = (job.result() for job in searches)
             checks = run_checks(
                 unc.robot,
                 unc.spec,
@@ -387,9 +472,9 @@ def run_design(
                 searched=SearchedChecks(*covered.result(), worst),
             )
     except BaseException:
-        covered.cancel()
-        if searches is not None:
-            searches.cancel()
+        for job in [early, covered, fresh, *(searches or [])]:
+            if job is not None:
+                job.cancel()
         raise
     design = DesignRun(unc, poly, cov, result, check, baselines, checks, lam)
     if out is not None:

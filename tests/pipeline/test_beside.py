@@ -43,3 +43,27 @@ def test_errors_and_warnings_of_the_call_reach_the_caller():
 
     with pytest.warns(RuntimeWarning, match="loose answer"):
         assert beside(warns).result() == 1
+
+
+@pytest.mark.parametrize("fork", [True, False])
+def test_a_fed_call_starts_on_its_own_and_gets_the_value_fed_later(monkeypatch, fork):
+    """A fed call does its own part first and then gets what the caller feeds it, forked or
+    run in the caller, with the answer of the same call in one process."""
+    import rbctrl.pipeline._beside as mod
+
+    if not fork:
+        monkeypatch.setattr(mod, "_can_fork", lambda: False)
+
+    def work(get):
+        rng = np.random.default_rng(2)
+        pts = rng.standard_normal((500, 3))  # made before the value exists
+        centre = get()
+        return float((np.linalg.norm(pts - centre, axis=1) < 1.0).mean())
+
+    job = mod.beside_fed(work)
+    centre = np.array([0.2, -0.1, 0.3])
+    job.feed(centre)
+    got = job.result()
+    assert got == work(lambda: centre)
+    assert 0.0 < got < 1.0
+    assert job.forked == (fork and mod._can_fork())

@@ -251,3 +251,30 @@ def test_auto_falls_back_to_the_pca_box_for_a_gain_bound():
     assert bounded.polytope.method == "pca" and len(bounded.polytope.vertices) == 16
     assert "hybrid set was tried first: InvalidInputError" in bounded.polytope.description
     assert np.linalg.norm(bounded.result.K, 2) <= 2000.0 * (1 + 1e-6)
+
+
+def _numbers(doc: dict) -> dict:
+    """design.json without its timings."""
+    doc = json.loads(json.dumps(to_jsonable(doc)))
+    for key in ("compile_time", "solve_time"):
+        doc["controller"].pop(key)
+    return doc
+
+
+def test_draws_beside_the_build_give_the_sequential_design(monkeypatch):
+    """A hybrid design whose calibration, coverage and fresh-plant draws run in forked
+    children beside the sampling, the build and the LMI gives the design.json of the same
+    design run in one process."""
+    import rbctrl.pipeline._beside as beside_mod
+    import rbctrl.pipeline.design as design_mod
+
+    for table in (design_mod.CALIBRATION_DRAWS, checks.COVERAGE_DRAWS):  # smaller, same path
+        monkeypatch.setitem(table, "quick", 4000)
+    monkeypatch.setitem(checks.WORST_CASE_BUDGET, "quick", (8, 2, 3, False))
+    sampling = SamplingOptions(60, 15, seed=3)
+    options = SynthesisOptions(polytope="hybrid", quick=True)
+    forked = run_design("rr_planar", sampling=sampling, synthesis=options)
+    monkeypatch.setattr(beside_mod, "_can_fork", lambda: False)
+    alone = run_design("rr_planar", sampling=sampling, synthesis=options)
+    assert forked.polytope.method == "hybrid"
+    assert _numbers(forked.to_dict()) == _numbers(alone.to_dict())
