@@ -45,9 +45,24 @@ def residual_block(rho, idx, scale, n: int, phi_scale: float) -> np.ndarray:
     root = (V * np.sqrt(lam)) @ V.T
     # ‖M^{-1/2}δ‖₂² = λ_max(XXᵀ), X = M^{-1/2}δ: an n×n eigenvalue per residual, not an SVD.
     X = ((V / np.sqrt(lam)) @ V.T) @ d
-    top = np.linalg.eigvalsh(X @ X.transpose(0, 2, 1))[:, -1] if len(X) else np.zeros(1)
-    radius = float(np.sqrt(max(float(top.max()), 0.0)))
+    radius = float(np.sqrt(max(_largest_top(X @ X.transpose(0, 2, 1)), 0.0)))
     return root * max(radius, 1e-300)
+
+
+def _largest_top(G: np.ndarray, chunk: int = 512) -> float:
+    """max_k λ_max(G_k) of Gram matrices G_k ⪰ 0 (0 for none), the same value as one
+    ``eigvalsh`` over all: tr G_k ≥ λ_max(G_k), so the G_k are taken in decreasing trace
+    and the search stops once the next trace is below the largest λ_max found."""
+    if not len(G):
+        return 0.0
+    trace = np.einsum("kii->k", G)
+    order = np.argsort(-trace, kind="stable")
+    best = -np.inf
+    for lo in range(0, len(order), int(chunk)):
+        if trace[order[lo]] * (1.0 + 1e-9) + 1e-300 < best:
+            break
+        best = max(best, float(np.linalg.eigvalsh(G[order[lo : lo + int(chunk)]])[:, -1].max()))
+    return best
 
 
 def residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:

@@ -111,3 +111,21 @@ def test_unknown_residual_is_refused(rr_samples):
     """A residual other than block or ellipsoid raises PolytopeError."""
     with pytest.raises(PolytopeError, match="residual"):
         hybrid_set(rr_samples[0], residual="box")
+
+
+def test_the_pruned_largest_eigenvalue_equals_the_full_one():
+    """The largest λ_max over Gram matrices, found in decreasing trace with a stop, is the
+    value of one eigvalsh over all of them (bit for bit), also when the largest trace does
+    not hold the largest λ_max."""
+    from rbctrl.polytope.residual import _largest_top
+
+    rng = np.random.default_rng(9)
+    X = rng.standard_normal((3000, 4, 6)) * rng.uniform(0.05, 0.3, (3000, 1, 1))
+    X[7] = np.diag([2.2, 0, 0, 0]) @ np.ones((4, 6))  # rank one: λ_max = tr
+    X[8] = 3.0 * np.eye(4, 6)  # the largest trace, a smaller λ_max
+    G = X @ X.transpose(0, 2, 1)
+    full = float(np.linalg.eigvalsh(G)[:, -1].max())
+    assert np.einsum("kii->k", G).argmax() == 8 and full == np.linalg.eigvalsh(G[7])[-1]
+    for chunk in (1, 64, 5000):
+        assert _largest_top(G, chunk=chunk) == full
+    assert _largest_top(G[:0]) == 0.0
