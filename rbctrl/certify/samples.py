@@ -122,8 +122,26 @@ def _lower_bounds(Acl, B1, Ccl, ev) -> np.ndarray:
         + 1j * w[:, :, None, None] * (C1.T @ C2 - C2.T @ C1)
     )
     gram = np.swapaxes(X.conj(), -1, -2) @ Q @ X
-    top = np.linalg.eigvalsh(gram)[..., -1]
-    return np.sqrt(np.maximum(top, 0.0)).max(axis=1)
+    return np.sqrt(np.maximum(_row_top(gram), 0.0))
+
+
+def _row_top(gram: np.ndarray) -> np.ndarray:
+    """max_f λ_max(gram[p, f]) per row p of Hermitian PSD matrices (P, F, m, m), the value
+    of one ``eigvalsh`` over all: tr ≥ λ_max, so each row's matrices are taken in
+    decreasing trace and only those whose trace reaches the row's largest λ_max so far."""
+    P, F = gram.shape[:2]
+    trace = np.einsum("pfii->pf", gram).real
+    order = np.argsort(-trace, axis=1, kind="stable")
+    best = np.full(P, -np.inf)
+    rows = np.arange(P)
+    for r in range(F):
+        f = order[:, r]
+        need = np.flatnonzero(trace[rows, f] * (1.0 + 1e-9) + 1e-300 >= best)
+        if not len(need):
+            break
+        top = np.linalg.eigvalsh(gram[need, f[need]])[:, -1]
+        best[need] = np.maximum(best[need], top)
+    return best
 
 
 def check_samples(

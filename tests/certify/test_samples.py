@@ -108,3 +108,19 @@ def test_the_proven_bound_skips_the_screen_with_the_same_answer(rr):
         for a, b in zip(fast, ref):
             np.testing.assert_array_equal(a, b)
     assert smp._screen(res.K, 0.95 * worst, s, res.weights, found)[0].any()
+
+
+def test_pruned_row_maxima_equal_one_eigvalsh_over_all():
+    """Per row, the largest λ_max of Hermitian Gram matrices taken in decreasing trace with a
+    stop equals the maximum of one eigvalsh over the row, bit for bit, also when the row's
+    largest trace does not hold its largest λ_max."""
+    from rbctrl.certify.samples import _row_top
+
+    rng = np.random.default_rng(3)
+    X = (rng.standard_normal((400, 6, 3, 4)) + 1j * rng.standard_normal((400, 6, 3, 4))) * 0.2
+    X[5, 2] = 3.0 * np.eye(3, 4)  # row 5: the largest trace (27), λ_max 9
+    X[5, 4] = np.diag([2.5, 0, 0]) @ np.ones((3, 4))  # its largest λ_max (25), trace 25
+    G = X @ np.swapaxes(X.conj(), -1, -2)
+    ref = np.linalg.eigvalsh(G)[..., -1].max(axis=1)
+    assert np.array_equal(_row_top(G), ref)
+    assert ref[5] == np.linalg.eigvalsh(G[5, 4])[-1]
