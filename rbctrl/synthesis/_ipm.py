@@ -20,8 +20,10 @@ for elementary matrices E_ab, E_ce of two terms' variables
 
 so M needs only products of d×(2n) matrices (Kronecker structure, as in LMI solvers for
 control): O(d²n) per block instead of the O(n_x d³ + n_x² d²) of a generic Schur complement.
-Blocks of one shape (e.g. the H∞ block of every vertex) are stacked and handled in batched
-NumPy calls, few and large, which also keeps the BLAS thread pool busy only on large work.
+Blocks of one shape (e.g. the H∞ block of every vertex, or of every box corner of a hybrid
+set, each corner with its own multipliers beside the shared W̃, Z̃, μ) are stacked and
+handled in batched NumPy calls, few and large, which also keeps the BLAS thread pool busy
+only on large work: the 16 corners of a 7-joint hybrid set are 5 groups, not 97 blocks.
 """
 
 from __future__ import annotations
