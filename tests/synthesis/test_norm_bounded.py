@@ -181,3 +181,29 @@ def test_an_infeasible_answer_ends_the_chain_only_when_asked(rr_set, monkeypatch
         with pytest.raises(InfeasibleError, match="infeasible"):
             synthesize_norm_bounded(rr_set, stop_at_infeasible=stop)
         assert asked == expected
+
+
+def test_grouped_corners_give_the_design_of_one_block_per_group(
+    rr_hybrid, rr_hybrid_design, monkeypatch
+):
+    """The corners of a hybrid set solved as one batched group per block shape give the γ
+    and K of the same program with every block its own group (the IPM before grouping
+    blocks with their own multipliers), to 1e-6."""
+    from rbctrl.synthesis import _ipm
+
+    grouped = _ipm._groups
+
+    def singles(prog, coords):
+        out, start = [], 0
+        for gr in grouped(prog, coords):
+            for m in gr.members:
+                out.append(_ipm._Group(prog, [m], start, coords))
+                start = out[-1].sl.stop
+        return out
+
+    monkeypatch.setattr(_ipm, "_groups", singles)
+    alone = synthesize_norm_bounded(rr_hybrid, multipliers="full")
+    res = rr_hybrid_design
+    assert len(rr_hybrid.centers) > 1  # blocks with their own multipliers or D-scaling S
+    assert alone.gamma == pytest.approx(res.gamma, rel=1e-6)
+    np.testing.assert_allclose(alone.K, res.K, rtol=0, atol=1e-6 * np.abs(res.K).max())
