@@ -29,7 +29,7 @@ __all__ = ["Beside", "beside", "beside_fed"]
 T = TypeVar("T")
 
 
-def _child(fn: Callable[[], object], conn: Connection, fed: Connection | None = None) -> None:
+def _child(fn: Callable[..., object], conn: Connection, fed: Connection | None = None) -> None:
     with warnings.catch_warnings(record=True) as caught:  # the caller's filters, recorded
         try:
             out: tuple = ("ok", fn() if fed is None else fn(fed.recv))

@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from typing import Any
@@ -243,7 +244,9 @@ class DesignRun:
         return "\n".join(lines)
 
 
-def _inside_fed(robot, spec, seed: int, count: int, get) -> tuple[float, int]:
+def _inside_fed(
+    robot: Robot, spec: UncertaintySpec, seed: int, count: int, get: Callable[[], Any]
+) -> tuple[float, int]:
     """:func:`rbctrl.certify.checks.set_coverage` of the set ``get()`` returns, its draws
     made before that set is known (they need none)."""
     points = coverage_draws(robot, spec, seed=seed, count=count)
@@ -266,7 +269,12 @@ class _Early:
 
 
 def _early_draws(
-    robot, spec, seed: int, synthesis: SynthesisOptions, *, calibration: bool = True
+    robot: Robot,
+    spec: UncertaintySpec,
+    seed: int,
+    synthesis: SynthesisOptions,
+    *,
+    calibration: bool = True,
 ) -> _Early | None:
     """Start the coverage draws of the set (and its calibration points unless not
     ``calibration``) when it will be a hybrid one (``"hybrid"``, or ``"auto"`` beyond
@@ -333,7 +341,9 @@ def run_design(
     if early is not None and early.seed != seed:  # drawn for another seed: not these
         early.cancel()
         early = None
-    covered = fresh = searches = None
+    covered: Beside | None = None
+    fresh: Beside | None = None
+    searches: list[Beside] = []
     try:
         method = synthesis.method
         poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
@@ -357,10 +367,10 @@ def run_design(
         # (its draws already under way for a hybrid set).
         n_fresh = len(unc.fresh.eta)
         if early is not None:
-            covered = early.coverage
+            coverage_job = covered = early.coverage
             covered.feed(poly)
         else:
-            covered = beside(
+            coverage_job = covered = beside(
                 partial(
                     design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
                     seed=seed, quick=synthesis.quick,
@@ -397,8 +407,8 @@ def run_design(
                     why = f"; the hybrid set was tried first: {type(exc).__name__}"
                     poly = dataclasses.replace(poly, description=poly.description + why)
                     cov = coverage(poly, unc.fresh)
-                    covered.cancel()
-                    covered = beside(
+                    coverage_job.cancel()
+                    coverage_job = covered = beside(
                         partial(
                             design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
                             seed=seed, quick=synthesis.quick,
@@ -456,7 +466,9 @@ def run_design(
                 samples=fresh.result(),
             )
             baselines = baseline_gains(unc.robot, result.vertices, result.weights)
-            worst, lam = (job.result() for job in searches)
+            worst = searches[0].result()
+            measured, n_measured = coverage_job.result()
+            lam = searches[1].result()
             checks = run_checks(
                 unc.robot,
                 unc.spec,
@@ -469,10 +481,10 @@ def run_design(
                 seed=seed,
                 quick=synthesis.quick,
                 k_bound=synthesis.bounds_gain,
-                searched=SearchedChecks(*covered.result(), worst),
+                searched=SearchedChecks(measured, n_measured, worst),
             )
     except BaseException:
-        for job in [early, covered, fresh, *(searches or [])]:
+        for job in [early, covered, fresh, *searches]:
             if job is not None:
                 job.cancel()
         raise
