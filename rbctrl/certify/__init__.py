@@ -30,12 +30,15 @@ if TYPE_CHECKING:
     from rbctrl.certify.checks import POLYTOPE_COVERAGE as POLYTOPE_COVERAGE
     from rbctrl.certify.checks import DesignChecks as DesignChecks
     from rbctrl.certify.checks import SearchedChecks as SearchedChecks
+    from rbctrl.certify.checks import coverage_draws as coverage_draws
     from rbctrl.certify.checks import design_coverage as design_coverage
     from rbctrl.certify.checks import design_worst_case as design_worst_case
     from rbctrl.certify.checks import fresh_plant_check as fresh_plant_check
+    from rbctrl.certify.checks import fresh_plants as fresh_plants
     from rbctrl.certify.checks import run_checks as run_checks
     from rbctrl.certify.checks import search_checks as search_checks
     from rbctrl.certify.checks import set_coverage as set_coverage
+    from rbctrl.certify.checks import share_inside as share_inside
     from rbctrl.certify.invariant_ellipsoid import ALPHA_FRACTIONS as ALPHA_FRACTIONS
     from rbctrl.certify.invariant_ellipsoid import peak_bound as peak_bound
     from rbctrl.certify.invariant_ellipsoid import solve_ellipsoid_sdp as solve_ellipsoid_sdp
@@ -118,6 +121,7 @@ __all__ = [
     "check_plants",
     "check_sampled_data",
     "check_samples",
+    "coverage_draws",
     "coverage_interval",
     "covers_text",
     "decision_variables",
@@ -127,6 +131,7 @@ __all__ = [
     "dhinf_norm_sweep",
     "error_sentence",
     "fresh_plant_check",
+    "fresh_plants",
     "independent_models",
     "norm_gradient",
     "peak_bound",
@@ -144,6 +149,7 @@ __all__ = [
     "search_checks",
     "searched_columns",
     "set_coverage",
+    "share_inside",
     "solve_ellipsoid_sdp",
     "steady_bound",
     "verified_peak",
@@ -191,6 +197,7 @@ __getattr__, __dir__ = lazy_exports(
         "check_plants": "samples",
         "check_sampled_data": "sampled_data",
         "check_samples": "samples",
+        "coverage_draws": "checks",
         "coverage_interval": "certificates",
         "covers_text": "lambda_bound",
         "decision_variables": "certificates",
@@ -200,6 +207,7 @@ __getattr__, __dir__ = lazy_exports(
         "dhinf_norm_sweep": "sampled_data",
         "error_sentence": "lambda_bound",
         "fresh_plant_check": "checks",
+        "fresh_plants": "checks",
         "independent_models": "samples",
         "norm_gradient": "state_search",
         "peak_bound": "invariant_ellipsoid",
@@ -217,6 +225,7 @@ __getattr__, __dir__ = lazy_exports(
         "search_checks": "checks",
         "searched_columns": "worstcase",
         "set_coverage": "checks",
+        "share_inside": "checks",
         "solve_ellipsoid_sdp": "invariant_ellipsoid",
         "steady_bound": "lambda_bound",
         "verified_peak": "invariant_ellipsoid",

@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from typing import Any
@@ -16,12 +17,16 @@ import numpy as np
 
 from rbctrl._version import __version__
 from rbctrl.certify.checks import (
+    COVERAGE_DRAWS,
     DesignChecks,
     SearchedChecks,
+    coverage_draws,
     design_coverage,
     design_worst_case,
     fresh_plant_check,
+    fresh_plants,
     run_checks,
+    share_inside,
 )
 from rbctrl.certify.lambda_bound import LambdaBound, error_sentence, lambda_bound
 from rbctrl.certify.samples import SampleCheck
@@ -33,9 +38,14 @@ from rbctrl.errors import InfeasibleError, InvalidInputError, SolverError
 from rbctrl.files.binding import portable_document, urdf_binding
 from rbctrl.files.design_file import CONVENTION, FORMAT_VERSION, design_status
 from rbctrl.model.robot import Robot
-from rbctrl.pipeline._beside import beside
-from rbctrl.pipeline.uncertainty import UncertaintyLike, UncertaintyResult, run_uncertainty
-from rbctrl.polytope.build import AUTO_PCA_VERTICES, Polytope, build_polytope
+from rbctrl.pipeline._beside import Beside, beside, beside_fed
+from rbctrl.pipeline.uncertainty import (
+    UncertaintyLike,
+    UncertaintyResult,
+    load_robot_and_spec,
+    run_uncertainty,
+)
+from rbctrl.polytope.build import AUTO_BOX_JOINTS, AUTO_PCA_VERTICES, Polytope, build_polytope
 from rbctrl.polytope.calibrated import (
     CALIBRATION_DRAWS,
     CALIBRATION_SHARE,
@@ -49,6 +59,7 @@ from rbctrl.synthesis.lmi import SynthesisResult, synthesize
 from rbctrl.synthesis.norm_bounded import synthesize_norm_bounded
 from rbctrl.synthesis.options import DEFAULT_SYNTHESIS, SynthesisOptions
 from rbctrl.uncertainty.options import DEFAULT_SAMPLING, SamplingOptions
+from rbctrl.uncertainty.spec import UncertaintySpec
 
 __all__ = [
     "CALIBRATION_DRAWS",
@@ -222,6 +233,42 @@ class DesignRun:
         return "\n".join(lines)
 
 
+def _inside_fed(
+    robot: Robot, spec: UncertaintySpec, seed: int, count: int, get: Callable[[], Any]
+) -> tuple[float, int]:
+    """:func:`rbctrl.certify.checks.set_coverage` of the set ``get()`` returns, its draws
+    made before that set is known (they need none)."""
+    points = coverage_draws(robot, spec, seed=seed, count=count)
+    return share_inside(get(), points)
+
+
+@dataclass
+class _Early:
+    """The coverage draws of a hybrid set, started beside the sampling and the build
+    (private; fed the calibrated set; its shape and calibration draws run beside the
+    sampling in :func:`~rbctrl.pipeline.uncertainty.run_uncertainty`)."""
+
+    coverage: Beside
+    seed: int
+
+    def cancel(self) -> None:
+        self.coverage.cancel()
+
+
+def _early_draws(
+    robot: Robot, spec: UncertaintySpec, seed: int, synthesis: SynthesisOptions
+) -> _Early | None:
+    """Start the coverage draws of the set when it will be a hybrid one (``"hybrid"``, or
+    ``"auto"`` beyond :data:`AUTO_BOX_JOINTS` joints), else None. The draws are those the
+    design would make after the build (same seeds and counts)."""
+    method = synthesis.method
+    if not (method == "hybrid" or (method == "auto" and robot.nv > AUTO_BOX_JOINTS)):
+        return None
+    mode = "quick" if synthesis.quick else "full"
+    cover = beside_fed(partial(_inside_fed, robot, spec, int(seed), COVERAGE_DRAWS[mode]))
+    return _Early(cover, int(seed))
+
+
 @single_blas_thread
 def run_design(
     robot: Robot | str,
@@ -250,30 +297,59 @@ def run_design(
             f"synthesis must be SynthesisOptions, got {type(synthesis).__name__}",
             value=repr(synthesis),
         )
+    early = None
     if unc is None:
-        unc = run_uncertainty(robot, uncertainty=uncertainty, sampling=sampling, verbose=verbose)
+        if isinstance(sampling, SamplingOptions):  # the draws that need no samples first
+            robot, uncertainty = load_robot_and_spec(robot, uncertainty)
+            early = _early_draws(robot, uncertainty, sampling.seed, synthesis)
+        try:
+            unc = run_uncertainty(
+                robot, uncertainty=uncertainty, sampling=sampling, verbose=verbose
+            )
+        except BaseException:
+            if early is not None:
+                early.cancel()
+            raise
+    else:
+        # the set is built: its coverage draws beside the rest
+        early = _early_draws(unc.robot, unc.spec, unc.samples.seed, synthesis)
     seed = unc.samples.seed
-    method = synthesis.method
-    poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
-    poly = unc.polytopes[method] if method in unc.polytopes else None
-    cov = None if poly is None else unc.coverage[poly.method]
-    if poly is None:
-        poly = build_polytope(unc.samples, method)
-    if poly.method == "hybrid" and not poly.calibrated:  # shaped, scaled on independent draws
-        poly = calibrated_hybrid(unc.robot, unc.spec, seed=seed, quick=synthesis.quick)
-        cov = None
-    if cov is None:
-        cov = coverage(poly, unc.fresh)
-    # The set's coverage (independent draws) needs no K: measured beside the synthesis.
-    n_fresh = len(unc.fresh.eta)
-    covered = beside(
-        partial(
-            design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh, seed=seed,
-            quick=synthesis.quick,
-        )
-    )  # fmt: skip
-    searches = None
+    if early is not None and early.seed != seed:  # drawn for another seed: not these
+        early.cancel()
+        early = None
+    covered: Beside | None = None
+    fresh: Beside | None = None
+    searches: list[Beside] = []
     try:
+        method = synthesis.method
+        poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
+        poly = unc.polytopes[method] if method in unc.polytopes else None
+        cov = None if poly is None else unc.coverage[poly.method]
+        if poly is None:
+            poly = build_polytope(unc.samples, method)
+        if early is not None and poly.method != "hybrid":
+            early.cancel()
+            early = None
+        if poly.method == "hybrid" and not poly.calibrated:  # shaped, scaled on own draws
+            poly = calibrated_hybrid(unc.robot, unc.spec, seed=seed, quick=synthesis.quick)
+            cov = None
+        if cov is None:
+            cov = coverage(poly, unc.fresh)
+        # The set's coverage (independent draws) needs no K: measured beside the synthesis
+        # (its draws already under way for a hybrid set).
+        n_fresh = len(unc.fresh.eta)
+        if early is not None:
+            coverage_job = covered = early.coverage
+            covered.feed(poly)
+        else:
+            coverage_job = covered = beside(
+                partial(
+                    design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
+                    seed=seed, quick=synthesis.quick,
+                )
+            )  # fmt: skip
+        # The fresh plants need no K either: drawn beside the synthesis.
+        fresh = beside(partial(fresh_plants, unc.robot, unc.spec, seed=seed))
         kwargs: dict = {"region": synthesis.region, "weights": synthesis.weights}
         if synthesis.bounds_gain:
             kwargs["k_bound"] = synthesis.k_bound
@@ -303,8 +379,8 @@ def run_design(
                     why = f"; the hybrid set was tried first: {type(exc).__name__}"
                     poly = dataclasses.replace(poly, description=poly.description + why)
                     cov = coverage(poly, unc.fresh)
-                    covered.cancel()
-                    covered = beside(
+                    coverage_job.cancel()
+                    coverage_job = covered = beside(
                         partial(
                             design_coverage, unc.robot, unc.spec, poly, float(cov), n_fresh,
                             seed=seed, quick=synthesis.quick,
@@ -327,10 +403,11 @@ def run_design(
                     **kwargs,
                 )
             # The worst case and λ's bounds (issue 19 item 3: steady and, up to 3 joints, peak)
-            # beside the fresh-plant check and the baselines (2 cores).
-            searches = beside(
-                lambda: (
-                    design_worst_case(
+            # beside the fresh-plant check and the baselines, each in its own child (2 cores:
+            # the three share them).
+            searches = [
+                beside(
+                    lambda: design_worst_case(
                         unc.robot,
                         unc.spec,
                         result,
@@ -338,17 +415,19 @@ def run_design(
                         seed=seed,
                         quick=synthesis.quick,
                         progress=False,
-                    ),
-                    lambda_bound(
+                    )
+                ),
+                beside(
+                    lambda: lambda_bound(
                         unc.robot,
                         unc.spec,
                         result.K,
                         unc.samples,
                         vertices=result.vertices,
                         seed=seed,
-                    ),
-                )
-            )
+                    )
+                ),
+            ]
             # Fresh plants = independent parameter draws, each at its worst state (issue 19.2).
             check = fresh_plant_check(
                 unc.robot,
@@ -356,9 +435,12 @@ def run_design(
                 result,
                 seed=seed,
                 progress=Progress("fresh-plant check", enabled=bars, unit="state"),
+                samples=fresh.result(),
             )
             baselines = baseline_gains(unc.robot, result.vertices, result.weights)
-            worst, lam = searches.result()
+            worst = searches[0].result()
+            measured, n_measured = coverage_job.result()
+            lam = searches[1].result()
             checks = run_checks(
                 unc.robot,
                 unc.spec,
@@ -371,12 +453,12 @@ def run_design(
                 seed=seed,
                 quick=synthesis.quick,
                 k_bound=synthesis.bounds_gain,
-                searched=SearchedChecks(*covered.result(), worst),
+                searched=SearchedChecks(measured, n_measured, worst),
             )
     except BaseException:
-        covered.cancel()
-        if searches is not None:
-            searches.cancel()
+        for job in [early, covered, fresh, *searches]:
+            if job is not None:
+                job.cancel()
         raise
     design = DesignRun(unc, poly, cov, result, check, baselines, checks, lam)
     if out is not None:

@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from rbctrl.polytope.calibrated import SHAPE_DRAWS as SHAPE_DRAWS
     from rbctrl.polytope.calibrated import PairedModels as PairedModels
     from rbctrl.polytope.calibrated import calibrate as calibrate
+    from rbctrl.polytope.calibrated import calibrated_from as calibrated_from
     from rbctrl.polytope.calibrated import calibrated_hybrid as calibrated_hybrid
     from rbctrl.polytope.calibrated import calibration_points as calibration_points
     from rbctrl.polytope.calibrated import shaped_hybrid as shaped_hybrid
@@ -71,6 +72,7 @@ __all__ = [
     "assemble",
     "build_polytope",
     "calibrate",
+    "calibrated_from",
     "calibrated_hybrid",
     "calibration_points",
     "ellipsoid_set",
@@ -113,6 +115,7 @@ __getattr__, __dir__ = lazy_exports(
         "assemble": "hybrid",
         "build_polytope": "build",
         "calibrate": "calibrated",
+        "calibrated_from": "calibrated",
         "calibrated_hybrid": "calibrated",
         "calibration_points": "calibrated",
         "ellipsoid_set": "ellipsoid",

@@ -76,9 +76,24 @@ def residual_block(
     L_inv_half = _sym_root(L, -0.5)
     R_inv_half = _sym_root(R, -0.5)
     X = L_inv_half @ d @ R_inv_half
-    top = np.linalg.eigvalsh(X @ X.transpose(0, 2, 1))[:, -1] if len(X) else np.zeros(1)
-    radius = max(float(np.sqrt(max(float(top.max()), 0.0))), 1e-300)
+    radius = max(float(np.sqrt(max(_largest_top(X @ X.transpose(0, 2, 1)), 0.0))), 1e-300)
     return _sym_root(L, 0.5) * radius, _sym_root(R, 0.5)
+
+
+def _largest_top(G: np.ndarray, chunk: int = 512) -> float:
+    """max_k λ_max(G_k) of Gram matrices G_k ⪰ 0 (0 for none), the same value as one
+    ``eigvalsh`` over all: tr G_k ≥ λ_max(G_k), so the G_k are taken in decreasing trace
+    and the search stops once the next trace is below the largest λ_max found."""
+    if not len(G):
+        return 0.0
+    trace = np.einsum("kii->k", G)
+    order = np.argsort(-trace, kind="stable")
+    best = -np.inf
+    for lo in range(0, len(order), int(chunk)):
+        if trace[order[lo]] * (1.0 + 1e-9) + 1e-300 < best:
+            break
+        best = max(best, float(np.linalg.eigvalsh(G[order[lo : lo + int(chunk)]])[:, -1].max()))
+    return best
 
 
 def residual_ellipsoid(rho: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray]:

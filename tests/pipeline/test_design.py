@@ -253,13 +253,45 @@ def test_auto_falls_back_to_the_pca_box_for_a_gain_bound():
     assert np.linalg.norm(bounded.result.K, 2) <= 2000.0 * (1 + 1e-6)
 
 
+def _numbers(doc: dict) -> dict:
+    """design.json without its timings."""
+    doc = json.loads(json.dumps(to_jsonable(doc)))
+    for key in ("compile_time", "solve_time"):
+        doc["controller"].pop(key)
+    return doc
+
+
+def test_draws_beside_the_build_give_the_sequential_design(monkeypatch):
+    """A hybrid design whose calibration, coverage and fresh-plant draws run in forked
+    children beside the sampling, the build and the LMI gives the design.json of the same
+    design run in one process."""
+    import rbctrl.pipeline._beside as beside_mod
+    import rbctrl.pipeline.design as design_mod
+
+    for table in (design_mod.CALIBRATION_DRAWS, checks.COVERAGE_DRAWS):  # smaller, same path
+        monkeypatch.setitem(table, "quick", 4000)
+    monkeypatch.setitem(checks.WORST_CASE_BUDGET, "quick", (8, 2, 3, False))
+    sampling = SamplingOptions(60, 15, seed=3)
+    options = SynthesisOptions(polytope="hybrid", quick=True)
+    forked = run_design("rr_planar", sampling=sampling, synthesis=options)
+    monkeypatch.setattr(beside_mod, "_can_fork", lambda: False)
+    alone = run_design("rr_planar", sampling=sampling, synthesis=options)
+    assert forked.polytope.method == "hybrid"
+    assert _numbers(forked.to_dict()) == _numbers(alone.to_dict())
+
+
 @pytest.mark.slow
 def test_a_set_shaped_on_independent_pairs_certifies_a_smaller_gamma():
     """On UR5 (quick sampling, seed 0) the hybrid set shaped on independent (draw, state)
     pairs, calibrated on the same further draws, certifies a smaller γ than the one shaped on
     the build samples' N × S grid, and its box needs less rescaling at calibration."""
-    from rbctrl.pipeline.design import CALIBRATION_SHARE, calibration_points, shaped_hybrid
-    from rbctrl.polytope.hybrid import calibrate, hybrid_set
+    from rbctrl.polytope.calibrated import (
+        CALIBRATION_SHARE,
+        calibrate,
+        calibration_points,
+        shaped_hybrid,
+    )
+    from rbctrl.polytope.hybrid import hybrid_set
     from rbctrl.synthesis.norm_bounded import synthesize_norm_bounded
 
     unc = run_uncertainty("ur5", sampling=SamplingOptions(100, 20, seed=0))
