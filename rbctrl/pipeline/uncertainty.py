@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from functools import partial
+from typing import Any
 
 from rbctrl.core.progress import Progress
 from rbctrl.core.threads import single_blas_thread
@@ -164,6 +165,7 @@ def run_uncertainty(
             job.cancel()
         raise
     cov, nv, polys = {}, {}, {}
+    poly: Any  # a Polytope, or a HybridSet (what build_polytope gives for "hybrid" too)
     for method in ("paper", "auto"):
         if method == "auto" and shaping is not None:
             poly = calibrated_from(shaping[0].result(), shaping[1].result())
