@@ -46,11 +46,14 @@ def _child(fn: Callable[..., object], conn: Connection, fed: Connection | None =
 
 def _can_fork() -> bool:
     """Linux with ≥ 2 cores (macOS has fork, but forked children of some of its system
-    libraries crash, which is why Python starts them by spawning there)."""
+    libraries crash, which is why Python starts them by spawning there), outside a daemonic
+    process (a child of :func:`beside` itself: it may have no children, so work it puts
+    beside itself runs in it)."""
     return (
         sys.platform.startswith("linux")
         and "fork" in mp.get_all_start_methods()
         and (os.cpu_count() or 1) >= 2
+        and not mp.current_process().daemon
     )
 
 

@@ -27,6 +27,21 @@ def test_the_answer_comes_from_a_second_process_and_equals_the_call():
         assert pid != os.getpid()
 
 
+def test_a_call_beside_inside_a_child_runs_in_that_child():
+    """A child of beside is daemonic and may have no children: work it puts beside itself
+    runs in the child (same process id), with the answer the caller would get."""
+
+    def inner():
+        return os.getpid()
+
+    def outer():
+        job = beside(inner)
+        return os.getpid(), job.forked, job.result()
+
+    pid, forked, inner_pid = beside(outer).result()
+    assert inner_pid == pid and not forked
+
+
 def test_errors_and_warnings_of_the_call_reach_the_caller():
     """An exception of the call is raised by result(), and its warnings are raised again
     in the caller."""

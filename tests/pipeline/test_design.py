@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import partial
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from rbctrl.certify.sampled_data import SampledDataWarning
 from rbctrl.core.io import to_jsonable
 from rbctrl.errors import InvalidInputError
 from rbctrl.files.design_file import load_design
+from rbctrl.pipeline._beside import beside
 from rbctrl.pipeline.design import run_design
 from rbctrl.pipeline.uncertainty import run_uncertainty
 from rbctrl.synthesis.lmi import GainBlowupWarning
@@ -144,15 +146,14 @@ def seeded_pair(monkeypatch_module, tmp_path_factory):
 
     monkeypatch_module.setattr(checks, "worst_case", spy)
     quick = SynthesisOptions(quick=True)
-    docs = [
-        to_jsonable(
-            run_design(
-                "rr_planar", sampling=SamplingOptions(60, 10, (20, 20), seed=s), synthesis=quick
-            ).to_dict()
-        )
-        for s in (0, 7)
-    ]
-    return docs, [int(line) for line in log.read_text().split()]
+
+    def doc(s: int) -> dict:
+        sampling = SamplingOptions(60, 10, (20, 20), seed=s)
+        return to_jsonable(run_design("rr_planar", sampling=sampling, synthesis=quick).to_dict())
+
+    other = beside(partial(doc, 7))  # the two designs side by side (2 cores)
+    docs = [doc(0), other.result()]
+    return docs, sorted(int(line) for line in log.read_text().split())
 
 
 @pytest.fixture(scope="module")
