@@ -51,7 +51,7 @@ def _sym_root(M: np.ndarray, power: float) -> np.ndarray:
 
 
 def residual_block(
-    rho, idx, scale, n: int, phi_scale: float, *, two_sided: bool = True
+    rho, idx, scale, n: int, phi_scale: float, *, two_sided: bool = False
 ) -> tuple[np.ndarray, np.ndarray]:
     """(F, G) with every row of ``rho`` as δ = FΔG, ‖Δ‖₂ ≤ 1 (δ = [δη, δφ/φ_s], n×2n).
 
