@@ -325,7 +325,9 @@ def run_design(
         poly: Any  # a Polytope, or the HybridSet that build_polytope gives for "hybrid"/"auto"
         poly = unc.polytopes[method] if method in unc.polytopes else None
         cov = None if poly is None else unc.coverage[poly.method]
-        if poly is None:
+        if poly is None and method == "hybrid":  # its own draws, not the build samples
+            poly = calibrated_hybrid(unc.robot, unc.spec, seed=seed, quick=synthesis.quick)
+        elif poly is None:
             poly = build_polytope(unc.samples, method)
         if early is not None and poly.method != "hybrid":
             early.cancel()
